@@ -63,10 +63,11 @@ def _register_extensions() -> None:
     from .handling import COMMANDS as _handling_commands
     from .linear import COMMANDS as _linear_commands
     from .nonlinear import COMMANDS as _nonlinear_commands
+    from .report import COMMANDS as _report_commands
     from .rotor import rotor as _rotor
     cli.add_command(_rotor)
     for cmd in (_linear_commands + _nonlinear_commands + _geometry_commands
-                + _handling_commands + _demo_commands):
+                + _handling_commands + _demo_commands + _report_commands):
         cli.add_command(cmd)
     add_output_options(cli)  # --plain and --quiet on the root and on every command
 

@@ -168,14 +168,19 @@ CLASSES = ("I", "II", "II-C", "II-L", "III", "IV")
 CATEGORIES = ("A", "B", "C")
 
 
-def class_category_options(f):
+def class_category_options(f=None, *, required: bool = True):
     """``--class`` and ``--category`` (case-insensitive, shown upper case), both required
-    by :func:`class_and_category`."""
+    by :func:`class_and_category`; with ``required=False`` (``report``: both or neither)
+    the help says so: ``@class_category_options(required=False)``."""
+    if f is None:
+        return functools.partial(class_category_options, required=required)
+    need = "required" if required else "with --class, optional"
     f = click.option("--category", type=_Choice(CATEGORIES, "--category"), default=None,
-                     help="Flight-phase category (required): A manoeuvring/tracking, B "
+                     help=f"Flight-phase category ({need}): A manoeuvring/tracking, B "
                           "cruise/climb, C take-off/approach/landing.")(f)
+    need = "required" if required else "with --category, optional"
     return click.option("--class", "aircraft_class", type=_Choice(CLASSES, "--class"),
-                        default=None, help="MIL-F-8785C airplane class (required; II = "
+                        default=None, help=f"MIL-F-8785C airplane class ({need}; II = "
                                            "land-based II-L where the tables differ).")(f)
 
 
