@@ -93,8 +93,28 @@ def svg_of(fig: Any, salt: str) -> str:
     with matplotlib.rc_context({"svg.fonttype": "none", "svg.hashsalt": salt}):
         fig.savefig(buf, format="svg", metadata={"Date": None})
     text = _SVG_HEAD.sub("", buf.getvalue(), count=1)
-    return _SVG_SIZE.sub(lambda m: f'<svg{m.group(1)} style="max-width:{m.group(2)}"',
+    text = _SVG_SIZE.sub(lambda m: f'<svg{m.group(1)} style="max-width:{m.group(2)}"',
                          text, count=1)
+    return _own_ids(text, re.sub(r"[^A-Za-z0-9_-]", "_", salt))
+
+
+_ID = re.compile(r'\bid="([^"]+)"')
+
+
+def _own_ids(svg: str, prefix: str) -> str:
+    """Every id of ``svg`` (and every reference to one: ``url(#id)``, ``href="#id"``) with
+    ``prefix``: matplotlib names the parts of each figure alike ('figure_1', 'axes_1'),
+    and the ids of one HTML page must differ."""
+    ids = set(_ID.findall(svg))
+    if not ids:
+        return svg
+
+    def ref(m: re.Match) -> str:
+        name = m.group(2)
+        return f"{m.group(1)}{prefix}-{name}" if name in ids else m.group(0)
+
+    svg = _ID.sub(lambda m: f'id="{prefix}-{m.group(1)}"', svg)
+    return re.sub(r'(url\(#|href="#)([^)"]+)', ref, svg)
 
 
 def figure(make: Callable[[], Any], salt: str, caption: str, draw: bool = True) -> str:
