@@ -29,7 +29,7 @@ COMMANDS: list = []
               help="Draw the figures (s-plane, responses, charts); --no-figures writes the "
                    "tables only.")
 @model_options
-@derivatives_option()
+@derivatives_option(old_method=False)
 def report_cmd(target, output, aircraft_class, category, specification, figures,
                pitch_gravity, kinematics, lateral_state, model_axis, deriv_method) -> None:
     """Write a one-page, self-contained HTML report of TARGET: the aircraft and its sources,
