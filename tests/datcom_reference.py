@@ -42,12 +42,6 @@ _CMA_ALPHA = ("C_m_alpha constant in alpha where Digital's varies: its CMA is th
 _CMA_WB = ("wing-body C_m_alpha (DATCOM 4.3.2.1): Digital's wing-body a.c. lies ahead of "
            "flightdyn's (its body-alone moment of DATCOM 4.2.2.1 with the wing carry-over); "
            "not traced")
-_DOWNWASH = ("downwash by the course's formula (DATCOM 4.4.1 in closed form: d eps/d alpha "
-             "0.54) where Digital reads DATCOM 4.4.1's charts (0.617, tests/data/datcom/"
-             "cases.json), so the tail's C_m_alpha, C_L_alphadot and C_m_alphadot differ "
-             "(issue 16 item 6)")
-_TAIL_Q = ("tail pitch damping (DATCOM 7.4.1.1-2): Digital carries the tail's lift with "
-           "K_HB + K_BH and q_H/q_inf, flightdyn with eta_H V_H (issue 16 item 6)")
 _FIN_P = ("the fin's roll-rate terms (DATCOM 7.4.2.1, 7.4.2.3): Digital takes the fin arm as "
           "z cos(alpha) - l sin(alpha) - z_p with the fin's lift at its theoretical panel and "
           "the wing-body sidewash, flightdyn the course's eq. 7.15, 7.35 (issue 16 item 6)")
@@ -55,7 +49,9 @@ _EXPR = ("$EXPR01/$EXPR02 experimental wing-body data: Digital DATCOM substitute
          "its estimated wing-body values (DATCOM's experimental-data option); flightdyn "
          "does not use them")
 _TRANSONIC = ("a transonic point for Digital DATCOM (printed in its transonic format, DATCOM "
-              "4.1.3.2 / 4.1.4.2 transonic methods); flightdyn's methods are subsonic")
+              "4.1.3.2 / 4.1.4.2 transonic methods, and its tail rate terms with them); "
+              "flightdyn's methods, the vortex-sheet downwash of DATCOM 4.4.1 included, are "
+              "subsonic")
 _CNP_WING = ("wing C_n_p (DATCOM 7.1.2.3) at C_L 0.125: 9 % above Digital's; the K factor's "
              "drag-due-to-lift term, not traced")
 
@@ -63,18 +59,15 @@ KNOWN: tuple[tuple, ...] = (
     (r"ex2", {2, 3}, {0.6}, {"CL_alpha", "Cm_alpha", "CY_beta", "Cn_beta"}, None, _TWO_PANEL),
     (r"ex2", {1}, {0.6}, {"CL_alpha", "Cm_alpha"}, {2.0, 4.0}, _NONLINEAR_LIFT),
     (r"ex2", {1}, {0.6}, {"CY_beta", "Cn_beta", "Cl_beta"}, None, _WING_SIDESLIP),
-    (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"Cm_alpha"}, {2.0, 4.0}, _CMA_ALPHA),
+    (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"Cm_alpha"}, {4.0}, _CMA_ALPHA),
     (r"ex5|ex6", {1}, {0.6}, {"Cm_alpha"}, None, _CMA_WB),
-    (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"CL_alphadot", "Cm_alphadot"}, None,
-     _DOWNWASH),
-    (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"Cm_q"}, None, _TAIL_Q),
     (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, None, _FIN_P),
     (r"ex7_damp", {1}, {0.6}, {"Cl_r"}, None, _EXPR + " (C_L of $EXPR01 CLWB)"),
     (r"ex7_damp", {1}, {0.6}, {"Cl_beta"}, {0.0, 2.0}, _EXPR + " (C_L of $EXPR01 CLWB)"),
     (r"ex7_damp", {1}, {0.6}, {"Cn_beta"}, {4.0}, _EXPR + " (C_L of $EXPR01 CLWB)"),
     (r"ex3$", {2}, {0.6}, {"Cm_alpha"}, None, _EXPR),
-    (r"ex3_damp", {1}, {0.8}, {"Cm_alpha", "CL_q", "CY_p", "Cn_p", "Cn_r", "Cl_r"}, None,
-     _TRANSONIC),
+    (r"ex3_damp", {1}, {0.8}, {"Cm_alpha", "CL_q", "Cm_q", "CL_alphadot", "Cm_alphadot",
+                               "CY_p", "Cn_p", "Cn_r", "Cl_r"}, None, _TRANSONIC),
     (r"ex5", {1}, {0.6}, {"Cn_p"}, {2.0}, _CNP_WING),
 )
 

@@ -792,9 +792,13 @@ def test_ex3_wing_dihedral_effect_and_fin_roll_moment_against_alpha(alpha):
     wb = r.derivatives["Cl_beta"].components["wing"] * PER_DEG
     assert wb == pytest.approx(ref["wing_body"]["CLB_by_alpha"][key], rel=0.02)
     assert "K_f = 0.901" in r.derivatives["Cl_beta"].source
-    r0, _ = estimate_deck_file(SPROB, case=8, CD0=0.02, CL=0.0)
-    r, _ = estimate_deck_file(SPROB, case=8, CD0=0.02,
-                              CL=r0.value("CL_alpha") * math.radians(alpha))
+    # the trim C_L of this alpha: C_L_alpha varies a little with alpha (the vortex-sheet
+    # downwash of DATCOM 4.4.1, a deck's default), so C_L = C_L_alpha(alpha) alpha is found
+    # by fixed-point iteration
+    r, _ = estimate_deck_file(SPROB, case=8, CD0=0.02, CL=0.0)
+    for _ in range(8):
+        r, _ = estimate_deck_file(SPROB, case=8, CD0=0.02,
+                                  CL=r.value("CL_alpha") * math.radians(alpha))
     assert math.degrees(r.alpha_e) == pytest.approx(alpha, abs=1e-6)
     fin = r.derivatives["Cl_beta"].components["fin"] * PER_DEG
     assert fin == pytest.approx(ref["vertical_tail"]["CLB_by_alpha"][key], rel=0.02)

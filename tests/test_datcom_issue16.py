@@ -190,9 +190,12 @@ def test_fin_yaw_rate_terms_by_variant():
     # decks: DATCOM 7.4.3.1-3 as Digital DATCOM applies them, the sidewash factor on the
     # fin's yaw-rate terms; datcom_variant = "course" keeps course eq. 7.15, 7.25, 7.35
     from flightdyn.errors import InputError
-    dig, _ = estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=0.134)
+    # (the same downwash in both, so that both trim at the same alpha: the variants' downwash
+    # differs too, DATCOM 4.4.1's vortex sheet against the course's closed form)
+    dig, _ = estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=0.134,
+                                downwash="lifting-line")
     crs, _ = estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=0.134,
-                                datcom_variant="course")
+                                datcom_variant="course", downwash="lifting-line")
     f = {n: dig.derivatives[n].components["fin"] / crs.derivatives[n].components["fin"]
          for n in ("Cn_r", "Cl_r", "CY_r")}
     assert f["Cn_r"] > 1.0

@@ -49,6 +49,10 @@ class WingTailLift:
     wb: dict | None         #: DATCOM 4.3.1.2 wing-body (``body._wing_body_datcom``) or None
     a_wb: float             #: wing-body lift slope
     CLa: float              #: the aircraft's C_L_alpha
+    #: the tail's a.c. station for its arms [m] (None: its MAC quarter chord; the exposed
+    #: tail's with ``datcom_variant = "digital"``)
+    x_ac_h: float | None = None
+    eps: float = 0.0        #: downwash angle at the tail [rad] (vortex-sheet method only)
 
 
 @dataclass(frozen=True)
@@ -127,13 +131,17 @@ class DatcomContext:
     trim: Trim | None = None
     centre: AeroCentre | None = None
     fin: FinTerms | None = None
+    #: the body's half width at the tailplane, where its exposed panel begins (a deck's
+    #: $HTPLNF SSPN - SSPNE; None: the fuselage's equivalent radius there)
+    tail_body_radius: float | None = None
 
     @classmethod
     def build(cls, geometry: AircraftGeometry, condition: FlightCondition,
               mass: MassProperties | None, aero: AeroInputs, *, CL: float | None,
               CD0_wing: float | None, alpha_given: bool, reynolds_per_length: float | None,
               fin_body_radius: float | None,
-              wing_body_radius: float | None) -> "DatcomContext":
+              wing_body_radius: float | None,
+              tail_body_radius: float | None = None) -> "DatcomContext":
         """Check that the configuration is covered and set up the reference values."""
         g = geometry
         if g.wing is None:
@@ -160,7 +168,8 @@ class DatcomContext:
         L_c2, L_c4, L_le = _sweep(w, 0.5), _sweep(w, 0.25), _sweep(w, 0.0)
         return cls(g, condition, mass, aero, CL, alpha_given, CD0_wing, reynolds_per_length,
                    fin_body_radius, wing_body_radius, S, b, c, M, rho, V0, qbar, A, lam,
-                   L_c2, L_c4, L_le, math.cos(L_c4), {}, general)
+                   L_c2, L_c4, L_le, math.cos(L_c4), {}, general,
+                   tail_body_radius=tail_body_radius)
 
     # the components, as the geometry holds them
     @property

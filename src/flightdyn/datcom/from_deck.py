@@ -119,9 +119,14 @@ def _estimate_deck(inp: DatcomInput, mach_index: int, altitude_index: int | None
         wgp = inp.planforms.get("wing") or {}
         r_w = (g.wing.semispan - wgp["exposed_semispan"]
                if wgp.get("exposed_semispan") and g.fuselage is not None else None)
+        # and the tailplane's, SSPN - SSPNE of $HTPLNF
+        htp = inp.planforms.get("horizontal_tail") or {}
+        r_h = (g.horizontal_tail.semispan - htp["exposed_semispan"]
+               if htp.get("exposed_semispan") and g.horizontal_tail is not None
+               and g.fuselage is not None else None)
         res = datcom_derivatives(g, cond, None, aero, CL=CL, CD0_wing=CD0_wing,
                                  reynolds_per_length=rn, fin_body_radius=r1,
-                                 wing_body_radius=r_w,
+                                 wing_body_radius=r_w, tail_body_radius=r_h,
                                  name=inp.caseid or "deck case",
                                  title=inp.caseid or "Digital DATCOM deck case")
     notes = [f"deck case at Mach {mach:g}, altitude {alt:g} m (ISA), C_L = {CL:.4g}"] + drag_notes
@@ -222,6 +227,10 @@ def _aero_keywords(inp: DatcomInput, mach_index: int, aero_kw: dict) -> dict:
     win."""
     kw = {**inp.controls, **aero_kw}     # the $SYMFLP / $ASYFLP devices; the caller's win
     kw.setdefault("datcom_variant", "digital")   # DATCOM as Digital DATCOM applies it
+    # q_H/q_inf = 1: a deck gives no tail efficiency, and the tail terms of the sample decks'
+    # printed C_L_q, C_m_q (ex3 less ex5) are matched with the full dynamic pressure
+    # (docs/datcom.md); DATCOM 4.4.1's wake loss (Digital's DYPRLS) is not modelled
+    kw.setdefault("tail_efficiency", 1.0)
     for role, key in (("wing", "section_lift_slope"),
                       ("horizontal_tail", "tail_section_lift_slope"),
                       ("vertical_tail", "fin_section_lift_slope")):

@@ -25,6 +25,7 @@ from ..errors import InputError
 from ..estimation import lift
 from ._context import AeroCentre, DatcomContext, Trim, WingTailLift
 from .body import _wing_body_datcom, body_pitch_rate, body_pitching_moment
+from .downwash import exposed_tail, tail_vortex_downwash
 from .planform import _sweep, _wing_cmq, a_h_ratio, wing_aerodynamic_centre
 
 
@@ -56,6 +57,11 @@ def lift_and_downwash(ctx: DatcomContext) -> WingTailLift:
     tail_cl = aero.tail_section_lift_slope or aero.section_lift_slope
     fin_cl = aero.fin_section_lift_slope or tail_cl
     eta_h = aero.tail_efficiency
+    wb = None
+    if f is not None and aero.wing_body_lift == "datcom":
+        wb = _wing_body_datcom(w, f, S, c, M, aero.section_lift_slope, ctx.wing_body_radius)
+    a_wb = wb["CLa"] if wb is not None else k_wb * a_w
+    x_ac_h, eps = None, 0.0
     if ht is None:
         ctx.general.append("no horizontal tail: its terms are left out")
         a_h = S_h = 0.0
@@ -67,6 +73,10 @@ def lift_and_downwash(ctx: DatcomContext) -> WingTailLift:
         h_h = w.z_apex - ht.z_apex
         if ctx.geometry.canard:
             de, de_src = 0.0, "a foreplane ahead of the wing: no downwash at it"
+        elif aero.downwash == "datcom" and aero.datcom_variant == "digital":
+            x_ac_h = exposed_tail(ctx).x_ac
+            de, eps, de_src = _digital_downwash(ctx, a_w, wb, a_wb,
+                                                eta_h * S_h / S * a_h, x_ac_h)
         elif aero.downwash == "datcom":
             de = lift.downwash_gradient(A, lam, L_c4, h_h, l_h_ac, w.span,
                                         lift_slope_ratio=a_w / a_w0)
@@ -76,10 +86,7 @@ def lift_and_downwash(ctx: DatcomContext) -> WingTailLift:
             de_src = "lifting line: 2 a / (pi A)"
     tail_lift = eta_h * S_h / S * a_h * (1.0 - de)
     tail_src = f"tail with eta_H = {eta_h:g} and {de_src} (d eps/d alpha = {de:.3f})"
-    wb = None
-    if f is not None and aero.wing_body_lift == "datcom":
-        wb = _wing_body_datcom(w, f, S, c, M, aero.section_lift_slope, ctx.wing_body_radius)
-        a_wb = wb["CLa"]
+    if wb is not None:
         wb_src = (f"DATCOM 4.3.1.2: [K_N + K_W(B) + K_B(W)] C_L_alpha,e S_e/S with K_W(B) = "
                   f"{wb['K_WB']:.4f}, K_B(W) = {wb['K_BW']:.4f} (slender-body theory, NACA "
                   f"Report 1307, d/b = {wb['d_b']:.4f}), K_N = {wb['K_N']:.4f} (nose "
@@ -89,30 +96,55 @@ def lift_and_downwash(ctx: DatcomContext) -> WingTailLift:
         ctx.put("CL_alpha", {"wing_body": a_wb, "horizontal_tail": tail_lift},
                 "wing-body + tail", wb_src + "; " + tail_src)
     else:
-        a_wb = k_wb * a_w
         ctx.put("CL_alpha", {"wing_body": a_wb, "horizontal_tail": tail_lift},
                 "wing-body + tail", "course eq. 6.30-6.32 (Helmbold/DATCOM 4.1.3.2), K_WB eq. "
                 "6.31 (wing_body_lift = 'course'); " + tail_src)
     CLa = ctx.out["CL_alpha"].value
     return WingTailLift(a_w, a_w0, k_wb, tail_cl, fin_cl, eta_h, a_h, S_h, de, tail_lift, wb,
-                        a_wb, CLa)
+                        a_wb, CLa, x_ac_h, eps)
+
+
+def _digital_downwash(ctx: DatcomContext, a_w: float, wb: dict | None, a_wb: float,
+                      tail_factor: float, x_ac_h: float) -> tuple[float, float, str]:
+    """d eps/d alpha, eps and the provenance by DATCOM 4.4.1's vortex-sheet method
+    (:func:`~flightdyn.datcom.downwash.tail_vortex_downwash`, as Digital DATCOM's DWASH) at
+    the trim angle of attack, which depends on the tail's lift and so on the downwash:
+    C_L_alpha = a_WB + ``tail_factor`` (1 - d eps/d alpha) and alpha = C_L/C_L_alpha - i_w +
+    alpha_0 are iterated with it (or at the given alpha)."""
+    de = 0.5
+    for _ in range(6):
+        if ctx.alpha_given:
+            alpha = ctx.condition.alpha
+        else:
+            alpha = (_trim_lift(ctx) / (a_wb + tail_factor * (1.0 - de)) - ctx.w.incidence
+                     + ctx.aero.alpha_zero_lift)
+        res, src = tail_vortex_downwash(ctx, alpha, a_w, wb, x_ac_h)
+        if abs(res.de_dalpha - de) < 1e-9:
+            break
+        de = res.de_dalpha
+    return res.de_dalpha, res.eps, src + " (datcom_variant 'digital')"
 
 
 # ------------------------------------------------------------------ trim
+def _trim_lift(ctx: DatcomContext) -> float:
+    """The trim C_L: the given one, else m g cos(gamma)/(q S) (course eq. 6.25)."""
+    CL = ctx.CL_given
+    if CL is None:
+        if ctx.mass is None:
+            raise InputError("give the mass or the trim lift coefficient", field="mass")
+        return (ctx.mass.mass * ctx.condition.gravity * math.cos(ctx.condition.gamma)
+                / (ctx.qbar * ctx.S))
+    from ..validation import finite
+    return finite("CL", CL)
+
+
 def trim_and_drag(ctx: DatcomContext) -> Trim:
     """Trim C_L = m g cos(gamma)/(q S) (or the given one), alpha_e, the parabolic polar and
     C_D_alpha = 2 C_L C_L_alpha/(pi e A) (course eq. 6.25-6.26; puts ``CD_alpha``)."""
     condition, mass, aero, w = ctx.condition, ctx.mass, ctx.aero, ctx.w
     A, CLa = ctx.A, ctx.lift.CLa
     gamma = condition.gamma
-    CL = ctx.CL_given
-    if CL is None:
-        if mass is None:
-            raise InputError("give the mass or the trim lift coefficient", field="mass")
-        CL = mass.mass * condition.gravity * math.cos(gamma) / (ctx.qbar * ctx.S)
-    else:
-        from ..validation import finite
-        CL = finite("CL", CL)
+    CL = _trim_lift(ctx)
     if ctx.alpha_given:
         alpha_e = condition.alpha
     else:
@@ -154,7 +186,8 @@ def static_stability(ctx: DatcomContext) -> AeroCentre:
     x_cg = g.x_cg
     body_cma = body_pitching_moment(ctx)
     wb_warn = []
-    l_t = ht.x_ac - x_cg if ht is not None else 0.0
+    # the tail's a.c.: its MAC quarter chord, or the exposed tail's (datcom_variant 'digital')
+    l_t = (lf.x_ac_h if lf.x_ac_h is not None else ht.x_ac) - x_cg if ht is not None else 0.0
     V_H = lf.S_h * l_t / (S * c)
     tail_cm = -lf.eta_h * V_H * lf.a_h * (1.0 - lf.de)
     if wb is None:

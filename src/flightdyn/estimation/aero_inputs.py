@@ -106,7 +106,11 @@ class AeroInputs:
         differ: ``"course"`` (default for geometry files) or ``"digital"`` (the default for
         Digital DATCOM decks, :mod:`flightdyn.datcom.from_deck`). Today: the fin's yaw-rate
         terms C_n_r, C_l_r, C_Y_r with the sidewash factor (1 + d sigma/d beta) eta_v
-        (DATCOM 7.4.3.1-3) or without it (course eq. 7.15, 7.25, 7.35).
+        (DATCOM 7.4.3.1-3) or without it (course eq. 7.15, 7.25, 7.35); with ``downwash =
+        "datcom"``, the downwash at the tail by DATCOM 4.4.1's vortex-sheet method
+        (:mod:`flightdyn.datcom.downwash`) and the tail's arms to the exposed tail's MAC
+        quarter chord, or the course's closed form (eq. 6.33-6.37) and the tail's MAC
+        quarter chord.
     flap_chord_ratio : float, optional
         DATCOM method: a plain trailing-edge wing flap (chord ratio) for C_L_df ...
     flap_span : (float, float), optional
