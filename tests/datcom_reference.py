@@ -45,9 +45,9 @@ _CMA_WB = ("wing-body C_m_alpha (DATCOM 4.3.2.1): Digital's wing-body a.c. lies 
 _FIN_P = ("the fin's roll-rate terms (DATCOM 7.4.2.1, 7.4.2.3): Digital takes the fin arm as "
           "z cos(alpha) - l sin(alpha) - z_p with the fin's lift at its theoretical panel and "
           "the wing-body sidewash, flightdyn the course's eq. 7.15, 7.35 (issue 16 item 6)")
-_EXPR = ("$EXPR01/$EXPR02 experimental wing-body data: Digital DATCOM substitutes them for "
-         "its estimated wing-body values (DATCOM's experimental-data option); flightdyn "
-         "does not use them")
+_EXPR = ("$EXPR01 experimental wing-body lift CLWB(alpha): Digital DATCOM substitutes it "
+         "for its estimated wing-body lift in the lateral terms (DATCOM's experimental-data "
+         "option); flightdyn uses the slopes CLAWB, CMAWB only")
 _TRANSONIC = ("a transonic point for Digital DATCOM (printed in its transonic format, DATCOM "
               "4.1.3.2 / 4.1.4.2 transonic methods, and its tail rate terms with them); "
               "flightdyn's methods, the vortex-sheet downwash of DATCOM 4.4.1 included, are "
@@ -65,7 +65,6 @@ KNOWN: tuple[tuple, ...] = (
     (r"ex7_damp", {1}, {0.6}, {"Cl_r"}, None, _EXPR + " (C_L of $EXPR01 CLWB)"),
     (r"ex7_damp", {1}, {0.6}, {"Cl_beta"}, {0.0, 2.0}, _EXPR + " (C_L of $EXPR01 CLWB)"),
     (r"ex7_damp", {1}, {0.6}, {"Cn_beta"}, {4.0}, _EXPR + " (C_L of $EXPR01 CLWB)"),
-    (r"ex3$", {2}, {0.6}, {"Cm_alpha"}, None, _EXPR),
     (r"ex3_damp", {1}, {0.8}, {"Cm_alpha", "CL_q", "Cm_q", "CL_alphadot", "Cm_alphadot",
                                "CY_p", "Cn_p", "Cn_r", "Cl_r"}, None, _TRANSONIC),
     (r"ex5", {1}, {0.6}, {"Cn_p"}, {2.0}, _CNP_WING),

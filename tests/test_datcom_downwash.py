@@ -90,3 +90,37 @@ def test_ex3_alphadot_and_pitch_damping_against_digital_datcom():
     assert d["CL_alphadot"] == pytest.approx(0.03027, rel=0.10)
     assert d["Cm_alphadot"] == pytest.approx(-0.06755, rel=0.10)
     assert d["Cm_q"] == pytest.approx(-0.1334, rel=0.10)
+
+
+def test_experimental_wing_body_slopes_replace_the_estimate():
+    # ex3 case 2's $EXPR01 (the first Mach's card) gives CLAWB = 0.0575 and CMAWB = -0.0050
+    # per deg: Digital DATCOM substitutes them for its wing-body estimates, and so does the
+    # deck path; case 1 has no experimental data
+    deck = EX3.with_name("ex3.inp")
+    res, _ = estimate_deck_file(deck, case=2, mach_index=0, CL=0.0)
+    cla, cma = res.derivatives["CL_alpha"], res.derivatives["Cm_alpha"]
+    assert cla.components["wing_body"] == pytest.approx(0.0575 * 180.0 / math.pi, rel=1e-12)
+    assert cma.components["wing_body"] == pytest.approx(-0.0050 * 180.0 / math.pi, rel=1e-12)
+    assert "$EXPR01 CLAWB" in cla.source and "$EXPR01 CMAWB" in cma.source
+    one, _ = estimate_deck_file(deck, case=1, mach_index=0, CL=0.0)
+    assert "experimental" not in one.derivatives["CL_alpha"].source
+    assert one.derivatives["CL_alpha"].components["wing_body"] != pytest.approx(
+        cla.components["wing_body"], rel=0.01)
+
+
+def test_a_tail_ahead_of_the_wing_trailing_edge_falls_back_to_the_closed_form():
+    # the vortex-sheet method starts at the wing root's trailing edge: a tail whose a.c. lies
+    # ahead of it gets the course's closed form, with a warning
+    from dataclasses import replace
+    from flightdyn.datcom import estimate_deck
+    from flightdyn.datcom.deck import deck_to_case, load_deck
+    inp = deck_to_case(load_deck(EX3).cases[0], str(EX3))
+    g = inp.geometry
+    w = g.wing
+    te = w.x_apex + w.root_chord
+    ht = replace(g.horizontal_tail, x_apex=te - 0.04 - (g.horizontal_tail.x_ac
+                                                       - g.horizontal_tail.x_apex))
+    assert w.x_ac < ht.x_ac < te
+    res = estimate_deck(replace(inp, geometry=replace(g, horizontal_tail=ht, h=None)), CL=0.1)
+    assert "course eq. 6.33-6.37" in res.derivatives["CL_alpha"].source
+    assert any("trailing edge" in m for m in res.warnings)

@@ -134,6 +134,9 @@ class DatcomContext:
     #: the body's half width at the tailplane, where its exposed panel begins (a deck's
     #: $HTPLNF SSPN - SSPNE; None: the fuselage's equivalent radius there)
     tail_body_radius: float | None = None
+    #: a deck's experimental wing-body data ($EXPRnn), which replace the estimate: key
+    #: (``CLa_wb``, ``Cma_wb``) -> (alphas [rad], values [1/rad], card name)
+    experimental: dict | None = None
 
     @classmethod
     def build(cls, geometry: AircraftGeometry, condition: FlightCondition,
@@ -141,7 +144,8 @@ class DatcomContext:
               CD0_wing: float | None, alpha_given: bool, reynolds_per_length: float | None,
               fin_body_radius: float | None,
               wing_body_radius: float | None,
-              tail_body_radius: float | None = None) -> "DatcomContext":
+              tail_body_radius: float | None = None,
+              experimental: dict | None = None) -> "DatcomContext":
         """Check that the configuration is covered and set up the reference values."""
         g = geometry
         if g.wing is None:
@@ -169,7 +173,7 @@ class DatcomContext:
         return cls(g, condition, mass, aero, CL, alpha_given, CD0_wing, reynolds_per_length,
                    fin_body_radius, wing_body_radius, S, b, c, M, rho, V0, qbar, A, lam,
                    L_c2, L_c4, L_le, math.cos(L_c4), {}, general,
-                   tail_body_radius=tail_body_radius)
+                   tail_body_radius=tail_body_radius, experimental=experimental)
 
     # the components, as the geometry holds them
     @property

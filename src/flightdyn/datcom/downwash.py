@@ -220,14 +220,14 @@ def _rise(w, y: float) -> float:
 
 
 def tail_vortex_downwash(ctx, alpha: float, a_w: float, wb: dict | None,
-                         x_ac_h: float) -> tuple[VortexDownwash, str]:
+                         x_ac_h: float) -> tuple[VortexDownwash | None, str]:
     """:func:`vortex_downwash` for the estimate's wing and tail at the body angle of attack
     ``alpha`` [rad]: the wing of Digital DATCOM's DWASH -- with the DATCOM 4.3.1.2 wing-body
     (``wb``) the exposed wing's C_L_alpha times K_W(B) on the exposed area, its aspect ratio
     and taper; else the whole wing's ``a_w`` (on S) -- at its root-chord angle alpha + i_w;
     the tail's a.c. at ``x_ac_h`` (station, m) on the tail's root chord height, both in the
     wing root chord's axes from its trailing edge. Returns the result and a provenance
-    text."""
+    text, or (None, the reason) for a tail not behind the wing root's trailing edge."""
     w, ht, aero, S = ctx.w, ctx.ht, ctx.aero, ctx.S
     if wb is not None:
         e = wb["exposed"]
@@ -245,9 +245,8 @@ def tail_vortex_downwash(ctx, alpha: float, a_w: float, wb: dict | None,
     arm = dx * math.cos(i_w) - dz * math.sin(i_w)
     height = dx * math.sin(i_w) + dz * math.cos(i_w)
     if arm <= 0.0:
-        raise InputError("the tail's a.c. is not aft of the wing root's trailing edge: "
-                         "DATCOM 4.4.1's vortex-sheet downwash needs an aft tail; give "
-                         "[aero] downwash = \"lifting-line\"", field="aero.downwash")
+        return None, ("the tail's a.c. is not aft of the wing root's trailing edge, where "
+                      "DATCOM 4.4.1's vortex-sheet method begins")
     res = vortex_downwash(alpha + i_w, alpha_0=aero.alpha_zero_lift, lift_slope=slope, A=A,
                           taper=lam, taper_theory=w.taper_ratio, sweep_c4=_sweep(w, 0.25),
                           tan_le=math.tan(_sweep(w, 0.0)), semispan=w.semispan,

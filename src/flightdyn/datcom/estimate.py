@@ -85,6 +85,7 @@ def datcom_derivatives(geometry: AircraftGeometry, condition: FlightCondition,
                        fin_body_radius: float | None = None,
                        wing_body_radius: float | None = None,
                        tail_body_radius: float | None = None,
+                       experimental: dict | None = None,
                        name: str | None = None, title: str | None = None) -> DatcomResult:
     """Estimate the complete non-dimensional derivative set (module docstring).
 
@@ -101,14 +102,17 @@ def datcom_derivatives(geometry: AircraftGeometry, condition: FlightCondition,
     panel begins (a deck's wing SSPN - SSPNE); by default the fuselage's equivalent radius at
     the wing root's quarter chord. ``tail_body_radius`` [m] the same at the tailplane (a
     deck's $HTPLNF SSPN - SSPNE), where the exposed tail of ``datcom_variant = "digital"``
-    begins (:mod:`flightdyn.datcom.downwash`).
+    begins (:mod:`flightdyn.datcom.downwash`). ``experimental``: measured wing-body slopes
+    that replace the estimate's, as Digital DATCOM substitutes a deck's $EXPRnn data
+    (``{"CLa_wb" | "Cma_wb": (alphas [rad], values [1/rad], card name)}``).
     """
     ctx = DatcomContext.build(geometry, condition, mass, aero, CL=CL, CD0_wing=CD0_wing,
                               alpha_given=alpha_given,
                               reynolds_per_length=reynolds_per_length,
                               fin_body_radius=fin_body_radius,
                               wing_body_radius=wing_body_radius,
-                              tail_body_radius=tail_body_radius)
+                              tail_body_radius=tail_body_radius,
+                              experimental=experimental)
     ctx = longitudinal_derivatives(ctx)      # CL_alpha ... Cm_alphadot
     elevator(ctx)                            # CL_de, Cm_de
     ctx = replace(ctx, fin=fin_terms(ctx))

@@ -127,10 +127,29 @@ def _estimate_deck(inp: DatcomInput, mach_index: int, altitude_index: int | None
         res = datcom_derivatives(g, cond, None, aero, CL=CL, CD0_wing=CD0_wing,
                                  reynolds_per_length=rn, fin_body_radius=r1,
                                  wing_body_radius=r_w, tail_body_radius=r_h,
+                                 experimental=_experimental_data(inp, mach_index),
                                  name=inp.caseid or "deck case",
                                  title=inp.caseid or "Digital DATCOM deck case")
     notes = [f"deck case at Mach {mach:g}, altitude {alt:g} m (ISA), C_L = {CL:.4g}"] + drag_notes
     return replace(res, warnings=res.warnings + tuple(notes) + tuple(inp.notes))
+
+
+def _experimental_data(inp: DatcomInput, mach_index: int) -> dict | None:
+    """The wing-body slopes CLAWB, CMAWB of the case's $EXPRnn, nn the Mach number's index
+    (Digital DATCOM's experimental data, one namelist per Mach number), per rad: one value,
+    or one per ALSCHD angle. Digital substitutes them for its estimates; None without."""
+    case = inp.case
+    if case is None:
+        return None
+    nl = f"EXPR{mach_index + 1:02d}"
+    per = 180.0 / math.pi if inp.deriv_unit == "deg" else 1.0
+    out = {}
+    for var, key in (("CLAWB", "CLa_wb"), ("CMAWB", "Cma_wb")):
+        v = case.get(nl, var)
+        if v is not None and v.data:
+            out[key] = (tuple(inp.alphas), tuple(float(x) * per for x in v.data),
+                        f"${nl} {var} (line {v.line})")
+    return out or None
 
 
 def _check_geometry(inp: DatcomInput, file: str) -> bool:

@@ -21,6 +21,8 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
+import numpy as np
+
 from ..errors import InputError
 from ..estimation import lift
 from ._context import AeroCentre, DatcomContext, Trim, WingTailLift
@@ -61,6 +63,9 @@ def lift_and_downwash(ctx: DatcomContext) -> WingTailLift:
     if f is not None and aero.wing_body_lift == "datcom":
         wb = _wing_body_datcom(w, f, S, c, M, aero.section_lift_slope, ctx.wing_body_radius)
     a_wb = wb["CLa"] if wb is not None else k_wb * a_w
+    a_wb_exp, exp_src = _experimental(ctx, "CLa_wb", a_wb)
+    if a_wb_exp is not None:
+        a_wb = a_wb_exp
     x_ac_h, eps = None, 0.0
     if ht is None:
         ctx.general.append("no horizontal tail: its terms are left out")
@@ -71,22 +76,30 @@ def lift_and_downwash(ctx: DatcomContext) -> WingTailLift:
         S_h = ht.area
         l_h_ac = ht.x_ac - w.x_ac
         h_h = w.z_apex - ht.z_apex
+        de = None
         if ctx.geometry.canard:
             de, de_src = 0.0, "a foreplane ahead of the wing: no downwash at it"
         elif aero.downwash == "datcom" and aero.datcom_variant == "digital":
             x_ac_h = exposed_tail(ctx).x_ac
             de, eps, de_src = _digital_downwash(ctx, a_w, wb, a_wb,
                                                 eta_h * S_h / S * a_h, x_ac_h)
-        elif aero.downwash == "datcom":
+            if de is None:
+                ctx.general.append(f"downwash: {de_src}; the course's closed form (eq. "
+                                   "6.33-6.37) is used instead")
+                x_ac_h = None
+        elif aero.downwash != "datcom":
+            de = lift.downwash_gradient_lifting_line(a_w * S / w.area, A)
+            de_src = "lifting line: 2 a / (pi A)"
+        if de is None:
             de = lift.downwash_gradient(A, lam, L_c4, h_h, l_h_ac, w.span,
                                         lift_slope_ratio=a_w / a_w0)
             de_src = "course eq. 6.33-6.37 (DATCOM 4.4.1)"
-        else:
-            de = lift.downwash_gradient_lifting_line(a_w * S / w.area, A)
-            de_src = "lifting line: 2 a / (pi A)"
     tail_lift = eta_h * S_h / S * a_h * (1.0 - de)
     tail_src = f"tail with eta_H = {eta_h:g} and {de_src} (d eps/d alpha = {de:.3f})"
-    if wb is not None:
+    if a_wb_exp is not None:
+        ctx.put("CL_alpha", {"wing_body": a_wb, "horizontal_tail": tail_lift},
+                "wing-body (experimental) + tail", exp_src + "; " + tail_src)
+    elif wb is not None:
         wb_src = (f"DATCOM 4.3.1.2: [K_N + K_W(B) + K_B(W)] C_L_alpha,e S_e/S with K_W(B) = "
                   f"{wb['K_WB']:.4f}, K_B(W) = {wb['K_BW']:.4f} (slender-body theory, NACA "
                   f"Report 1307, d/b = {wb['d_b']:.4f}), K_N = {wb['K_N']:.4f} (nose "
@@ -104,6 +117,27 @@ def lift_and_downwash(ctx: DatcomContext) -> WingTailLift:
                         a_wb, CLa, x_ac_h, eps)
 
 
+def _experimental(ctx: DatcomContext, key: str, estimate: float) -> tuple[float | None, str]:
+    """A wing-body value of the deck's experimental data (``ctx.experimental``: ``key`` ->
+    (alphas [rad], values [1/rad], card name)), which Digital DATCOM substitutes for its
+    estimate (DATCOM's experimental-data option, manual namelist $EXPRnn): one value, or
+    interpolated at the trim alpha of the estimated slope ``estimate``. (None, "") when
+    the deck gives none."""
+    exp = (ctx.experimental or {}).get(key)
+    if exp is None:
+        return None, ""
+    alphas, values, card = exp
+    if len(values) == 1:
+        v, at = values[0], ""
+    else:
+        alpha = (ctx.condition.alpha if ctx.alpha_given else
+                 _trim_lift(ctx) / estimate - ctx.w.incidence + ctx.aero.alpha_zero_lift)
+        v = float(np.interp(alpha, alphas[:len(values)], values))
+        at = f" at alpha = {math.degrees(alpha):.2f} deg"
+    return v, (f"experimental wing-body value {card}{at}: {v:.5g}/rad (Digital DATCOM "
+               f"substitutes it for its estimate {estimate:.5g}/rad)")
+
+
 def _digital_downwash(ctx: DatcomContext, a_w: float, wb: dict | None, a_wb: float,
                       tail_factor: float, x_ac_h: float) -> tuple[float, float, str]:
     """d eps/d alpha, eps and the provenance by DATCOM 4.4.1's vortex-sheet method
@@ -119,6 +153,8 @@ def _digital_downwash(ctx: DatcomContext, a_w: float, wb: dict | None, a_wb: flo
             alpha = (_trim_lift(ctx) / (a_wb + tail_factor * (1.0 - de)) - ctx.w.incidence
                      + ctx.aero.alpha_zero_lift)
         res, src = tail_vortex_downwash(ctx, alpha, a_w, wb, x_ac_h)
+        if res is None:
+            return None, 0.0, src
         if abs(res.de_dalpha - de) < 1e-9:
             break
         de = res.de_dalpha
@@ -185,12 +221,17 @@ def static_stability(ctx: DatcomContext) -> AeroCentre:
               f"{h0_chart:.4f} against the MAC quarter chord {h0_w:.4f}")
     x_cg = g.x_cg
     body_cma = body_pitching_moment(ctx)
-    wb_warn = []
+    wb_warn: list[str] = []
     # the tail's a.c.: its MAC quarter chord, or the exposed tail's (datcom_variant 'digital')
     l_t = (lf.x_ac_h if lf.x_ac_h is not None else ht.x_ac) - x_cg if ht is not None else 0.0
     V_H = lf.S_h * l_t / (S * c)
     tail_cm = -lf.eta_h * V_H * lf.a_h * (1.0 - lf.de)
-    if wb is None:
+    cma_exp, cma_src = _experimental(ctx, "Cma_wb", a_wb * (x_cg - wb["x_ac"]) / c + body_cma
+                                     if wb is not None else a_wb * (g.h - h0_w) + body_cma)
+    if cma_exp is not None:
+        ctx.put("Cm_alpha", {"wing_body": cma_exp, "horizontal_tail": tail_cm},
+                "wing-body (experimental) + tail", cma_src + "; tail course eq. 6.38-6.40")
+    elif wb is None:
         # Cm_alpha = C_L_alpha,WB (h - h0) - eta V_H a_h (1 - d eps/d alpha) (course eq.
         # 6.38-6.40)
         ctx.put("Cm_alpha", {"wing_body": a_wb * (g.h - h0_w), "body": body_cma,
