@@ -124,3 +124,18 @@ def test_a_tail_ahead_of_the_wing_trailing_edge_falls_back_to_the_closed_form():
     res = estimate_deck(replace(inp, geometry=replace(g, horizontal_tail=ht, h=None)), CL=0.1)
     assert "course eq. 6.33-6.37" in res.derivatives["CL_alpha"].source
     assert any("trailing edge" in m for m in res.warnings)
+
+
+@pytest.mark.parametrize("alpha, printed", [(2.0, 1.234), (4.0, 2.413)])
+def test_ex3_downwash_angle_against_digital_datcom(alpha, printed):
+    # Digital DATCOM's sample problem 3, case 1, M 0.6: its wing-body-horizontal tail table
+    # prints EPSLON = 1.234 and 2.413 deg at alpha 2 and 4 deg (sprob.out of the public
+    # Digital DATCOM distribution, arktools/aircraft-datcom data/sprob.out at fffc009, the
+    # page at character 160000); the deck path at the C_L that trims at that alpha
+    res, _ = estimate_deck_file(EX3, case=1, mach_index=0, CL=0.0)
+    for _ in range(8):
+        res, _ = estimate_deck_file(EX3, case=1, mach_index=0,
+                                    CL=res.value("CL_alpha") * math.radians(alpha))
+    assert math.degrees(res.alpha_e) == pytest.approx(alpha, abs=1e-4)
+    m = re.search(r"eps = ([0-9.]+) deg", res.derivatives["CL_alpha"].source)
+    assert float(m.group(1)) == pytest.approx(printed, rel=0.03)

@@ -246,9 +246,11 @@ def _aero_keywords(inp: DatcomInput, mach_index: int, aero_kw: dict) -> dict:
     win."""
     kw = {**inp.controls, **aero_kw}     # the $SYMFLP / $ASYFLP devices; the caller's win
     kw.setdefault("datcom_variant", "digital")   # DATCOM as Digital DATCOM applies it
-    # q_H/q_inf = 1: a deck gives no tail efficiency, and the tail terms of the sample decks'
-    # printed C_L_q, C_m_q (ex3 less ex5) are matched with the full dynamic pressure
-    # (docs/datcom.md); DATCOM 4.4.1's wake loss (Digital's DYPRLS) is not modelled
+    # q_H/q_inf = 1: a deck gives no tail efficiency. Digital computes the wake's loss
+    # (DATCOM 4.4.1, its DYPRLS: ex3 prints Q/QINF 0.909 at alpha 0, 1.0 from 8 deg) on a
+    # tail lift slope of its own; the theoretical tail's slope at the full dynamic pressure
+    # reproduces its printed tail terms within 5 % (docs/datcom.md), the wake loss is not
+    # modelled
     kw.setdefault("tail_efficiency", 1.0)
     for role, key in (("wing", "section_lift_slope"),
                       ("horizontal_tail", "tail_section_lift_slope"),
