@@ -39,9 +39,10 @@ _WING_SIDESLIP = ("wing-alone sideslip derivatives of a 55 deg swept, cambered, 
 _CMA_ALPHA = ("C_m_alpha constant in alpha where Digital's varies: its CMA is the local slope "
               "of C_m(alpha) with the non-linear wing-body lift and the downwash varying with "
               "alpha (DATCOM 4.3.2.1, 4.4.1; issue 16 item 6)")
-_CMA_WB = ("wing-body C_m_alpha (DATCOM 4.3.2.1): Digital's wing-body a.c. lies ahead of "
-           "flightdyn's (its body-alone moment of DATCOM 4.2.2.1 with the wing carry-over); "
-           "not traced")
+_CMA_WB = ("wing-body C_m_alpha varying with alpha (DATCOM 4.1.4.3, 4.2.2.1): Digital's "
+           "wing-alone CMA (its centre of pressure of figures 4.1.4.3-21A to -24B) and "
+           "body-alone CMA (viscous crossflow) change with alpha, flightdyn's are constant; "
+           "at alpha 0 they agree within 4 %")
 _FIN_P = ("the fin's roll-rate terms (DATCOM 7.4.2.1, 7.4.2.3): Digital takes the fin arm as "
           "z cos(alpha) - l sin(alpha) - z_p with the fin's lift at its theoretical panel and "
           "the wing-body sidewash, flightdyn the course's eq. 7.15, 7.35 (issue 16 item 6)")
@@ -59,8 +60,9 @@ KNOWN: tuple[tuple, ...] = (
     (r"ex2", {2, 3}, {0.6}, {"CL_alpha", "Cm_alpha", "CY_beta", "Cn_beta"}, None, _TWO_PANEL),
     (r"ex2", {1}, {0.6}, {"CL_alpha", "Cm_alpha"}, {2.0, 4.0}, _NONLINEAR_LIFT),
     (r"ex2", {1}, {0.6}, {"CY_beta", "Cn_beta", "Cl_beta"}, None, _WING_SIDESLIP),
-    (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"Cm_alpha"}, {4.0}, _CMA_ALPHA),
-    (r"ex5|ex6", {1}, {0.6}, {"Cm_alpha"}, None, _CMA_WB),
+    (r"ex3_damp|ex8_damp", {1}, {0.6}, {"Cm_alpha"}, {2.0, 4.0}, _CMA_ALPHA),
+    (r"ex7_damp", {1}, {0.6}, {"Cm_alpha"}, {4.0}, _CMA_ALPHA),
+    (r"ex5|ex6", {1}, {0.6}, {"Cm_alpha"}, {2.0, 4.0}, _CMA_WB),
     (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, None, _FIN_P),
     (r"ex7_damp", {1}, {0.6}, {"Cl_r"}, None, _EXPR + " (C_L of $EXPR01 CLWB)"),
     (r"ex7_damp", {1}, {0.6}, {"Cl_beta"}, {0.0, 2.0}, _EXPR + " (C_L of $EXPR01 CLWB)"),

@@ -139,3 +139,16 @@ def test_ex3_downwash_angle_against_digital_datcom(alpha, printed):
     assert math.degrees(res.alpha_e) == pytest.approx(alpha, abs=1e-4)
     m = re.search(r"eps = ([0-9.]+) deg", res.derivatives["CL_alpha"].source)
     assert float(m.group(1)) == pytest.approx(printed, rel=0.03)
+
+
+def test_wing_body_moment_by_variant():
+    # decks: the wing-body C_m_alpha as Digital builds it, the body-alone moment (DATCOM
+    # 4.2.2.1) plus the wing's parts; Digital prints -1.864e-3 per deg for sample problem 5
+    # at alpha 0 (samples.json); the course variant keeps the nose term with Multhopp's
+    # afterbody
+    ex5 = EX3.with_name("ex5.inp")
+    dig, _ = estimate_deck_file(ex5, case=1, CL=0.0)
+    crs, _ = estimate_deck_file(ex5, case=1, CL=0.0, datcom_variant="course")
+    assert "body-alone C_m_alpha" in dig.derivatives["Cm_alpha"].source
+    assert "Multhopp" in crs.derivatives["Cm_alpha"].source
+    assert per_degree(dig)["Cm_alpha"] == pytest.approx(-1.864e-3, rel=0.10)

@@ -26,7 +26,7 @@ import numpy as np
 from ..errors import InputError
 from ..estimation import lift
 from ._context import AeroCentre, DatcomContext, Trim, WingTailLift
-from .body import _wing_body_datcom, body_pitch_rate, body_pitching_moment
+from .body import _body_alone, _wing_body_datcom, body_pitch_rate, body_pitching_moment
 from .downwash import exposed_tail, tail_vortex_downwash
 from .planform import _sweep, _wing_cmq, a_h_ratio, wing_aerodynamic_centre
 
@@ -250,6 +250,9 @@ def static_stability(ctx: DatcomContext) -> AeroCentre:
             f"instead of {a_wb * (x_cg - wb['x_ac']) / c:+.4g} per rad); sample problem 3 is "
             "reproduced with the MAC quarter chord (docs/datcom.md)")
         parts = wb["parts"]
+        if ctx.aero.datcom_variant == "digital" and ctx.aero.fuselage_moment:
+            _digital_wing_body_moment(ctx, parts, tail_cm, wb_warn)
+            return AeroCentre(h0_w, x_ac_w, tuple(ac_warn), h0_chart, ac_src, l_t, V_H)
         ctx.put("Cm_alpha", {"wing_body": a_wb * (x_cg - wb["x_ac"]) / c, "body": body_cma,
                              "horizontal_tail": tail_cm},
                 "C_L_alpha,WB (x_cg - x_ac,WB)/c + afterbody + tail",
@@ -262,6 +265,29 @@ def static_stability(ctx: DatcomContext) -> AeroCentre:
                 "Multhopp's method (course eq. 6.43; its forebody part is the nose term, not "
                 "added twice); tail course eq. 6.38-6.40", wb_warn)
     return AeroCentre(h0_w, x_ac_w, tuple(ac_warn), h0_chart, ac_src, l_t, V_H)
+
+
+def _digital_wing_body_moment(ctx: DatcomContext, parts: dict, tail_cm: float,
+                              wb_warn: list[str]) -> None:
+    """C_m_alpha with the DATCOM 4.3.1.2 wing-body as Digital DATCOM builds it (``datcom_variant
+    = "digital"``; puts ``Cm_alpha``): the body-alone C_m_alpha of DATCOM 4.2.2.1
+    (:func:`~flightdyn.datcom.body._body_alone`, slender body about the cg) plus the wing in
+    the body K_W(B) C_L_alpha,e at the exposed MAC quarter chord and the body lift due to the
+    wing K_B(W) C_L_alpha,e at x' (DATCOM 4.3.2.1, figures 4.3.2.1-36B/-37), and the tail.
+    On sample problem 5 this reproduces Digital's printed wing-body CMA at alpha 0 within
+    4 % (-1.80e-3 against -1.856e-3 per deg), where the nose term with Multhopp's afterbody
+    gives -1.51e-3."""
+    x_cg, c = ctx.x_cg, ctx.c
+    body = _body_alone(ctx.f, ctx.S, c, x_cg)["Cma"]
+    wing = sum(a * (x_cg - x) / c for k, (a, x) in parts.items() if k != "nose")
+    ctx.put("Cm_alpha", {"wing_body": wing, "body": body, "horizontal_tail": tail_cm},
+            "body alone + wing in body + body due to wing + tail",
+            "DATCOM 4.3.2.1 as Digital DATCOM builds it (datcom_variant 'digital'): the "
+            f"body-alone C_m_alpha {body:.4g}/rad (DATCOM 4.2.2.1, slender body about the cg), "
+            f"the wing in the body at the exposed MAC quarter chord "
+            f"({parts['wing_in_body'][1]:.4g} m) and the body due to the wing at x' "
+            f"({parts['body_due_to_wing'][1]:.4g} m, figures 4.3.2.1-36B/-37); tail course "
+            "eq. 6.38-6.40", wb_warn)
 
 
 # ------------------------------------------------------------------ speed derivatives
