@@ -9,9 +9,13 @@ from pathlib import Path
 import pytest
 
 from flightdyn.datcom import estimate_deck_file, per_degree
-from flightdyn.datcom.downwash import (FIG_4_4_1_68B, effective_aspect_ratio,
-                                       span_average_factor, vortex_downwash,
-                                       vortex_plane_gradient)
+from flightdyn.datcom.downwash import (
+    FIG_4_4_1_68B,
+    effective_aspect_ratio,
+    span_average_factor,
+    vortex_downwash,
+    vortex_plane_gradient,
+)
 
 EX3 = Path(__file__).parent / "data" / "datcom" / "digital" / "ex3_damp.inp"
 
@@ -49,9 +53,10 @@ def test_span_average_factor_reads_figure_68b():
 
 
 def test_vortex_downwash_is_the_integral_times_the_span_factor():
-    kw = dict(alpha_0=0.0, lift_slope=3.5, A=3.7, taper=0.33, taper_theory=0.3,
-              sweep_c4=math.radians(45.0), tan_le=1.06, semispan=0.457, root_chord=0.354,
-              tip_chord=0.105, arm=0.48, tail_height=0.0, tail_span=0.41)
+    kw = {"alpha_0": 0.0, "lift_slope": 3.5, "A": 3.7, "taper": 0.33, "taper_theory": 0.3,
+          "sweep_c4": math.radians(45.0), "tan_le": 1.06, "semispan": 0.457,
+          "root_chord": 0.354, "tip_chord": 0.105, "arm": 0.48, "tail_height": 0.0,
+          "tail_span": 0.41}
     r = vortex_downwash(math.radians(3.0), **kw)
     # A_eff = A in the chart's linear range: d eps/d alpha in the vortex plane is constant,
     # so eps = F (d eps/d alpha)_v alpha
@@ -112,6 +117,7 @@ def test_a_tail_ahead_of_the_wing_trailing_edge_falls_back_to_the_closed_form():
     # the vortex-sheet method starts at the wing root's trailing edge: a tail whose a.c. lies
     # ahead of it gets the course's closed form, with a warning
     from dataclasses import replace
+
     from flightdyn.datcom import estimate_deck
     from flightdyn.datcom.deck import deck_to_case, load_deck
     inp = deck_to_case(load_deck(EX3).cases[0], str(EX3))

@@ -33,8 +33,9 @@ from ..errors import InputError
 from .body import _exposed_wing, _section_area
 from .planform import _sweep
 
-__all__ = ["VortexDownwash", "effective_aspect_ratio", "vortex_plane_gradient",
-           "span_average_factor", "vortex_downwash", "FIG_4_4_1_68B"]
+__all__ = ["FIG_4_4_1_68B", "VortexDownwash", "effective_aspect_ratio", "exposed_tail",
+           "span_average_factor", "tail_vortex_downwash", "vortex_downwash",
+           "vortex_plane_gradient"]
 
 #: Figure 4.4.1-68B (DATCOM 4.4.1, "average downwash acting on an aft lifting surface at low
 #: speeds"): the ratio of the tail's span-average downwash to that in the plane of the
@@ -168,10 +169,11 @@ def vortex_downwash(alpha_w: float, *, alpha_0: float, lift_slope: float, A: flo
     ``alpha_stall`` the wing's alpha_CLmax for figure 4.4.1-66 (None: A_eff = A, the chart's
     linear range). eps(alpha) = F(alpha) int_{alpha_0}^{alpha} (d eps/d alpha)_v, F of
     figure 4.4.1-68B; d eps/d alpha its central difference over +- ``step``."""
-    kw = dict(alpha_0=alpha_0, lift_slope=lift_slope, A=A, taper=taper,
-              taper_theory=taper_theory, sweep_c4=sweep_c4, tan_le=tan_le, semispan=semispan,
-              root_chord=root_chord, tip_chord=tip_chord, dihedral_rise=dihedral_rise,
-              arm=arm, tail_height=tail_height, tail_span=tail_span)
+    kw = {"alpha_0": alpha_0, "lift_slope": lift_slope, "A": A, "taper": taper,
+          "taper_theory": taper_theory, "sweep_c4": sweep_c4, "tan_le": tan_le,
+          "semispan": semispan, "root_chord": root_chord, "tip_chord": tip_chord,
+          "dihedral_rise": dihedral_rise, "arm": arm, "tail_height": tail_height,
+          "tail_span": tail_span}
 
     def ratio(a):
         if alpha_stall is None or alpha_stall == alpha_0:

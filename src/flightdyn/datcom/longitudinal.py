@@ -49,8 +49,10 @@ def lift_and_downwash(ctx: DatcomContext) -> WingTailLift:
 
     Wing: course eq. 6.30-6.32 (Helmbold/DATCOM 4.1.3.2); wing-body by DATCOM 4.3.1.2 (the
     default, :func:`~flightdyn.datcom.body._wing_body_datcom`) or K_WB of course eq. 6.31
-    (``aero.wing_body_lift = "course"``); tail eta_H S_H/S C_L_alpha,H (1 - d eps/d alpha)
-    with the downwash of course eq. 6.33-6.37 (DATCOM 4.4.1) or the lifting line."""
+    (``aero.wing_body_lift = "course"``), or a deck's experimental slope ($EXPRnn CLAWB);
+    tail eta_H S_H/S C_L_alpha,H (1 - d eps/d alpha) with the downwash of DATCOM 4.4.1's
+    vortex-sheet method (``datcom_variant = "digital"``, :mod:`flightdyn.datcom.downwash`),
+    of course eq. 6.33-6.37 (its closed form) or of the lifting line."""
     w, ht, f, aero = ctx.w, ctx.ht, ctx.f, ctx.aero
     S, c, M, A, lam, L_c2, L_c4 = ctx.S, ctx.c, ctx.M, ctx.A, ctx.lam, ctx.L_c2, ctx.L_c4
     a_w = lift.lift_curve_slope(A, L_c2, M, aero.section_lift_slope) * w.area / S
@@ -177,7 +179,7 @@ def _trim_lift(ctx: DatcomContext) -> float:
 def trim_and_drag(ctx: DatcomContext) -> Trim:
     """Trim C_L = m g cos(gamma)/(q S) (or the given one), alpha_e, the parabolic polar and
     C_D_alpha = 2 C_L C_L_alpha/(pi e A) (course eq. 6.25-6.26; puts ``CD_alpha``)."""
-    condition, mass, aero, w = ctx.condition, ctx.mass, ctx.aero, ctx.w
+    condition, aero, w = ctx.condition, ctx.aero, ctx.w
     A, CLa = ctx.A, ctx.lift.CLa
     gamma = condition.gamma
     CL = _trim_lift(ctx)
