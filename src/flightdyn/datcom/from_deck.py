@@ -119,13 +119,37 @@ def _estimate_deck(inp: DatcomInput, mach_index: int, altitude_index: int | None
         wgp = inp.planforms.get("wing") or {}
         r_w = (g.wing.semispan - wgp["exposed_semispan"]
                if wgp.get("exposed_semispan") and g.fuselage is not None else None)
+        # and the tailplane's, SSPN - SSPNE of $HTPLNF
+        htp = inp.planforms.get("horizontal_tail") or {}
+        r_h = (g.horizontal_tail.semispan - htp["exposed_semispan"]
+               if htp.get("exposed_semispan") and g.horizontal_tail is not None
+               and g.fuselage is not None else None)
         res = datcom_derivatives(g, cond, None, aero, CL=CL, CD0_wing=CD0_wing,
                                  reynolds_per_length=rn, fin_body_radius=r1,
-                                 wing_body_radius=r_w,
+                                 wing_body_radius=r_w, tail_body_radius=r_h,
+                                 experimental=_experimental_data(inp, mach_index),
                                  name=inp.caseid or "deck case",
                                  title=inp.caseid or "Digital DATCOM deck case")
     notes = [f"deck case at Mach {mach:g}, altitude {alt:g} m (ISA), C_L = {CL:.4g}"] + drag_notes
     return replace(res, warnings=res.warnings + tuple(notes) + tuple(inp.notes))
+
+
+def _experimental_data(inp: DatcomInput, mach_index: int) -> dict | None:
+    """The wing-body slopes CLAWB, CMAWB of the case's $EXPRnn, nn the Mach number's index
+    (Digital DATCOM's experimental data, one namelist per Mach number), per rad: one value,
+    or one per ALSCHD angle. Digital substitutes them for its estimates; None without."""
+    case = inp.case
+    if case is None:
+        return None
+    nl = f"EXPR{mach_index + 1:02d}"
+    per = 180.0 / math.pi if inp.deriv_unit == "deg" else 1.0
+    out = {}
+    for var, key in (("CLAWB", "CLa_wb"), ("CMAWB", "Cma_wb")):
+        v = case.get(nl, var)
+        if v is not None and v.data:
+            out[key] = (tuple(inp.alphas), tuple(float(x) * per for x in v.data),
+                        f"${nl} {var} (line {v.line})")
+    return out or None
 
 
 def _check_geometry(inp: DatcomInput, file: str) -> bool:
@@ -222,6 +246,12 @@ def _aero_keywords(inp: DatcomInput, mach_index: int, aero_kw: dict) -> dict:
     win."""
     kw = {**inp.controls, **aero_kw}     # the $SYMFLP / $ASYFLP devices; the caller's win
     kw.setdefault("datcom_variant", "digital")   # DATCOM as Digital DATCOM applies it
+    # q_H/q_inf = 1: a deck gives no tail efficiency. Digital computes the wake's loss
+    # (DATCOM 4.4.1, its DYPRLS: ex3 prints Q/QINF 0.909 at alpha 0, 1.0 from 8 deg) on a
+    # tail lift slope of its own; the theoretical tail's slope at the full dynamic pressure
+    # reproduces its printed tail terms within 5 % (docs/datcom.md), the wake loss is not
+    # modelled
+    kw.setdefault("tail_efficiency", 1.0)
     for role, key in (("wing", "section_lift_slope"),
                       ("horizontal_tail", "tail_section_lift_slope"),
                       ("vertical_tail", "fin_section_lift_slope")):

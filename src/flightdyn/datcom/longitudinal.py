@@ -21,10 +21,13 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
+import numpy as np
+
 from ..errors import InputError
 from ..estimation import lift
 from ._context import AeroCentre, DatcomContext, Trim, WingTailLift
-from .body import _wing_body_datcom, body_pitch_rate, body_pitching_moment
+from .body import _body_alone, _wing_body_datcom, body_pitch_rate, body_pitching_moment
+from .downwash import exposed_tail, tail_vortex_downwash
 from .planform import _sweep, _wing_cmq, a_h_ratio, wing_aerodynamic_centre
 
 
@@ -46,8 +49,10 @@ def lift_and_downwash(ctx: DatcomContext) -> WingTailLift:
 
     Wing: course eq. 6.30-6.32 (Helmbold/DATCOM 4.1.3.2); wing-body by DATCOM 4.3.1.2 (the
     default, :func:`~flightdyn.datcom.body._wing_body_datcom`) or K_WB of course eq. 6.31
-    (``aero.wing_body_lift = "course"``); tail eta_H S_H/S C_L_alpha,H (1 - d eps/d alpha)
-    with the downwash of course eq. 6.33-6.37 (DATCOM 4.4.1) or the lifting line."""
+    (``aero.wing_body_lift = "course"``), or a deck's experimental slope ($EXPRnn CLAWB);
+    tail eta_H S_H/S C_L_alpha,H (1 - d eps/d alpha) with the downwash of DATCOM 4.4.1's
+    vortex-sheet method (``datcom_variant = "digital"``, :mod:`flightdyn.datcom.downwash`),
+    of course eq. 6.33-6.37 (its closed form) or of the lifting line."""
     w, ht, f, aero = ctx.w, ctx.ht, ctx.f, ctx.aero
     S, c, M, A, lam, L_c2, L_c4 = ctx.S, ctx.c, ctx.M, ctx.A, ctx.lam, ctx.L_c2, ctx.L_c4
     a_w = lift.lift_curve_slope(A, L_c2, M, aero.section_lift_slope) * w.area / S
@@ -56,6 +61,14 @@ def lift_and_downwash(ctx: DatcomContext) -> WingTailLift:
     tail_cl = aero.tail_section_lift_slope or aero.section_lift_slope
     fin_cl = aero.fin_section_lift_slope or tail_cl
     eta_h = aero.tail_efficiency
+    wb = None
+    if f is not None and aero.wing_body_lift == "datcom":
+        wb = _wing_body_datcom(w, f, S, c, M, aero.section_lift_slope, ctx.wing_body_radius)
+    a_wb = wb["CLa"] if wb is not None else k_wb * a_w
+    a_wb_exp, exp_src = _experimental(ctx, "CLa_wb", a_wb)
+    if a_wb_exp is not None:
+        a_wb = a_wb_exp
+    x_ac_h, eps = None, 0.0
     if ht is None:
         ctx.general.append("no horizontal tail: its terms are left out")
         a_h = S_h = 0.0
@@ -65,21 +78,30 @@ def lift_and_downwash(ctx: DatcomContext) -> WingTailLift:
         S_h = ht.area
         l_h_ac = ht.x_ac - w.x_ac
         h_h = w.z_apex - ht.z_apex
+        de = None
         if ctx.geometry.canard:
             de, de_src = 0.0, "a foreplane ahead of the wing: no downwash at it"
-        elif aero.downwash == "datcom":
+        elif aero.downwash == "datcom" and aero.datcom_variant == "digital":
+            x_ac_h = exposed_tail(ctx).x_ac
+            de, eps, de_src = _digital_downwash(ctx, a_w, wb, a_wb,
+                                                eta_h * S_h / S * a_h, x_ac_h)
+            if de is None:
+                ctx.general.append(f"downwash: {de_src}; the course's closed form (eq. "
+                                   "6.33-6.37) is used instead")
+                x_ac_h = None
+        elif aero.downwash != "datcom":
+            de = lift.downwash_gradient_lifting_line(a_w * S / w.area, A)
+            de_src = "lifting line: 2 a / (pi A)"
+        if de is None:
             de = lift.downwash_gradient(A, lam, L_c4, h_h, l_h_ac, w.span,
                                         lift_slope_ratio=a_w / a_w0)
             de_src = "course eq. 6.33-6.37 (DATCOM 4.4.1)"
-        else:
-            de = lift.downwash_gradient_lifting_line(a_w * S / w.area, A)
-            de_src = "lifting line: 2 a / (pi A)"
     tail_lift = eta_h * S_h / S * a_h * (1.0 - de)
     tail_src = f"tail with eta_H = {eta_h:g} and {de_src} (d eps/d alpha = {de:.3f})"
-    wb = None
-    if f is not None and aero.wing_body_lift == "datcom":
-        wb = _wing_body_datcom(w, f, S, c, M, aero.section_lift_slope, ctx.wing_body_radius)
-        a_wb = wb["CLa"]
+    if a_wb_exp is not None:
+        ctx.put("CL_alpha", {"wing_body": a_wb, "horizontal_tail": tail_lift},
+                "wing-body (experimental) + tail", exp_src + "; " + tail_src)
+    elif wb is not None:
         wb_src = (f"DATCOM 4.3.1.2: [K_N + K_W(B) + K_B(W)] C_L_alpha,e S_e/S with K_W(B) = "
                   f"{wb['K_WB']:.4f}, K_B(W) = {wb['K_BW']:.4f} (slender-body theory, NACA "
                   f"Report 1307, d/b = {wb['d_b']:.4f}), K_N = {wb['K_N']:.4f} (nose "
@@ -89,30 +111,78 @@ def lift_and_downwash(ctx: DatcomContext) -> WingTailLift:
         ctx.put("CL_alpha", {"wing_body": a_wb, "horizontal_tail": tail_lift},
                 "wing-body + tail", wb_src + "; " + tail_src)
     else:
-        a_wb = k_wb * a_w
         ctx.put("CL_alpha", {"wing_body": a_wb, "horizontal_tail": tail_lift},
                 "wing-body + tail", "course eq. 6.30-6.32 (Helmbold/DATCOM 4.1.3.2), K_WB eq. "
                 "6.31 (wing_body_lift = 'course'); " + tail_src)
     CLa = ctx.out["CL_alpha"].value
     return WingTailLift(a_w, a_w0, k_wb, tail_cl, fin_cl, eta_h, a_h, S_h, de, tail_lift, wb,
-                        a_wb, CLa)
+                        a_wb, CLa, x_ac_h, eps)
+
+
+def _experimental(ctx: DatcomContext, key: str, estimate: float) -> tuple[float | None, str]:
+    """A wing-body value of the deck's experimental data (``ctx.experimental``: ``key`` ->
+    (alphas [rad], values [1/rad], card name)), which Digital DATCOM substitutes for its
+    estimate (DATCOM's experimental-data option, manual namelist $EXPRnn): one value, or
+    interpolated at the trim alpha of the estimated slope ``estimate``. (None, "") when
+    the deck gives none."""
+    exp = (ctx.experimental or {}).get(key)
+    if exp is None:
+        return None, ""
+    alphas, values, card = exp
+    if len(values) == 1:
+        v, at = values[0], ""
+    else:
+        alpha = (ctx.condition.alpha if ctx.alpha_given else
+                 _trim_lift(ctx) / estimate - ctx.w.incidence + ctx.aero.alpha_zero_lift)
+        v = float(np.interp(alpha, alphas[:len(values)], values))
+        at = f" at alpha = {math.degrees(alpha):.2f} deg"
+    return v, (f"experimental wing-body value {card}{at}: {v:.5g}/rad (Digital DATCOM "
+               f"substitutes it for its estimate {estimate:.5g}/rad)")
+
+
+def _digital_downwash(ctx: DatcomContext, a_w: float, wb: dict | None, a_wb: float,
+                      tail_factor: float, x_ac_h: float) -> tuple[float, float, str]:
+    """d eps/d alpha, eps and the provenance by DATCOM 4.4.1's vortex-sheet method
+    (:func:`~flightdyn.datcom.downwash.tail_vortex_downwash`, as Digital DATCOM's DWASH) at
+    the trim angle of attack, which depends on the tail's lift and so on the downwash:
+    C_L_alpha = a_WB + ``tail_factor`` (1 - d eps/d alpha) and alpha = C_L/C_L_alpha - i_w +
+    alpha_0 are iterated with it (or at the given alpha)."""
+    de = 0.5
+    for _ in range(6):
+        if ctx.alpha_given:
+            alpha = ctx.condition.alpha
+        else:
+            alpha = (_trim_lift(ctx) / (a_wb + tail_factor * (1.0 - de)) - ctx.w.incidence
+                     + ctx.aero.alpha_zero_lift)
+        res, src = tail_vortex_downwash(ctx, alpha, a_w, wb, x_ac_h)
+        if res is None:
+            return None, 0.0, src
+        if abs(res.de_dalpha - de) < 1e-9:
+            break
+        de = res.de_dalpha
+    return res.de_dalpha, res.eps, src + " (datcom_variant 'digital')"
 
 
 # ------------------------------------------------------------------ trim
+def _trim_lift(ctx: DatcomContext) -> float:
+    """The trim C_L: the given one, else m g cos(gamma)/(q S) (course eq. 6.25)."""
+    CL = ctx.CL_given
+    if CL is None:
+        if ctx.mass is None:
+            raise InputError("give the mass or the trim lift coefficient", field="mass")
+        return (ctx.mass.mass * ctx.condition.gravity * math.cos(ctx.condition.gamma)
+                / (ctx.qbar * ctx.S))
+    from ..validation import finite
+    return finite("CL", CL)
+
+
 def trim_and_drag(ctx: DatcomContext) -> Trim:
     """Trim C_L = m g cos(gamma)/(q S) (or the given one), alpha_e, the parabolic polar and
     C_D_alpha = 2 C_L C_L_alpha/(pi e A) (course eq. 6.25-6.26; puts ``CD_alpha``)."""
-    condition, mass, aero, w = ctx.condition, ctx.mass, ctx.aero, ctx.w
+    condition, aero, w = ctx.condition, ctx.aero, ctx.w
     A, CLa = ctx.A, ctx.lift.CLa
     gamma = condition.gamma
-    CL = ctx.CL_given
-    if CL is None:
-        if mass is None:
-            raise InputError("give the mass or the trim lift coefficient", field="mass")
-        CL = mass.mass * condition.gravity * math.cos(gamma) / (ctx.qbar * ctx.S)
-    else:
-        from ..validation import finite
-        CL = finite("CL", CL)
+    CL = _trim_lift(ctx)
     if ctx.alpha_given:
         alpha_e = condition.alpha
     else:
@@ -153,11 +223,17 @@ def static_stability(ctx: DatcomContext) -> AeroCentre:
               f"{h0_chart:.4f} against the MAC quarter chord {h0_w:.4f}")
     x_cg = g.x_cg
     body_cma = body_pitching_moment(ctx)
-    wb_warn = []
-    l_t = ht.x_ac - x_cg if ht is not None else 0.0
+    wb_warn: list[str] = []
+    # the tail's a.c.: its MAC quarter chord, or the exposed tail's (datcom_variant 'digital')
+    l_t = (lf.x_ac_h if lf.x_ac_h is not None else ht.x_ac) - x_cg if ht is not None else 0.0
     V_H = lf.S_h * l_t / (S * c)
     tail_cm = -lf.eta_h * V_H * lf.a_h * (1.0 - lf.de)
-    if wb is None:
+    cma_exp, cma_src = _experimental(ctx, "Cma_wb", a_wb * (x_cg - wb["x_ac"]) / c + body_cma
+                                     if wb is not None else a_wb * (g.h - h0_w) + body_cma)
+    if cma_exp is not None:
+        ctx.put("Cm_alpha", {"wing_body": cma_exp, "horizontal_tail": tail_cm},
+                "wing-body (experimental) + tail", cma_src + "; tail course eq. 6.38-6.40")
+    elif wb is None:
         # Cm_alpha = C_L_alpha,WB (h - h0) - eta V_H a_h (1 - d eps/d alpha) (course eq.
         # 6.38-6.40)
         ctx.put("Cm_alpha", {"wing_body": a_wb * (g.h - h0_w), "body": body_cma,
@@ -176,6 +252,9 @@ def static_stability(ctx: DatcomContext) -> AeroCentre:
             f"instead of {a_wb * (x_cg - wb['x_ac']) / c:+.4g} per rad); sample problem 3 is "
             "reproduced with the MAC quarter chord (docs/datcom.md)")
         parts = wb["parts"]
+        if ctx.aero.datcom_variant == "digital" and ctx.aero.fuselage_moment:
+            _digital_wing_body_moment(ctx, parts, tail_cm, wb_warn)
+            return AeroCentre(h0_w, x_ac_w, tuple(ac_warn), h0_chart, ac_src, l_t, V_H)
         ctx.put("Cm_alpha", {"wing_body": a_wb * (x_cg - wb["x_ac"]) / c, "body": body_cma,
                              "horizontal_tail": tail_cm},
                 "C_L_alpha,WB (x_cg - x_ac,WB)/c + afterbody + tail",
@@ -188,6 +267,29 @@ def static_stability(ctx: DatcomContext) -> AeroCentre:
                 "Multhopp's method (course eq. 6.43; its forebody part is the nose term, not "
                 "added twice); tail course eq. 6.38-6.40", wb_warn)
     return AeroCentre(h0_w, x_ac_w, tuple(ac_warn), h0_chart, ac_src, l_t, V_H)
+
+
+def _digital_wing_body_moment(ctx: DatcomContext, parts: dict, tail_cm: float,
+                              wb_warn: list[str]) -> None:
+    """C_m_alpha with the DATCOM 4.3.1.2 wing-body as Digital DATCOM builds it (``datcom_variant
+    = "digital"``; puts ``Cm_alpha``): the body-alone C_m_alpha of DATCOM 4.2.2.1
+    (:func:`~flightdyn.datcom.body._body_alone`, slender body about the cg) plus the wing in
+    the body K_W(B) C_L_alpha,e at the exposed MAC quarter chord and the body lift due to the
+    wing K_B(W) C_L_alpha,e at x' (DATCOM 4.3.2.1, figures 4.3.2.1-36B/-37), and the tail.
+    On sample problem 5 this reproduces Digital's printed wing-body CMA at alpha 0 within
+    4 % (-1.80e-3 against -1.856e-3 per deg), where the nose term with Multhopp's afterbody
+    gives -1.51e-3."""
+    x_cg, c = ctx.x_cg, ctx.c
+    body = _body_alone(ctx.f, ctx.S, c, x_cg)["Cma"]
+    wing = sum(a * (x_cg - x) / c for k, (a, x) in parts.items() if k != "nose")
+    ctx.put("Cm_alpha", {"wing_body": wing, "body": body, "horizontal_tail": tail_cm},
+            "body alone + wing in body + body due to wing + tail",
+            "DATCOM 4.3.2.1 as Digital DATCOM builds it (datcom_variant 'digital'): the "
+            f"body-alone C_m_alpha {body:.4g}/rad (DATCOM 4.2.2.1, slender body about the cg), "
+            f"the wing in the body at the exposed MAC quarter chord "
+            f"({parts['wing_in_body'][1]:.4g} m) and the body due to the wing at x' "
+            f"({parts['body_due_to_wing'][1]:.4g} m, figures 4.3.2.1-36B/-37); tail course "
+            "eq. 6.38-6.40", wb_warn)
 
 
 # ------------------------------------------------------------------ speed derivatives
