@@ -48,9 +48,10 @@ _DOWNWASH = ("downwash by the course's formula (DATCOM 4.4.1 in closed form: d e
              "(issue 16 item 6)")
 _TAIL_Q = ("tail pitch damping (DATCOM 7.4.1.1-2): Digital carries the tail's lift with "
            "K_HB + K_BH and q_H/q_inf, flightdyn with eta_H V_H (issue 16 item 6)")
-_FIN_P = ("the fin's roll-rate terms (DATCOM 7.4.2.1, 7.4.2.3): Digital takes the fin arm as "
-          "z cos(alpha) - l sin(alpha) - z_p with the fin's lift at its theoretical panel and "
-          "the wing-body sidewash, flightdyn the course's eq. 7.15, 7.35 (issue 16 item 6)")
+_ALPHA0_P = ("Digital's printed alpha = 0 row of C_Y_p and C_n_p is its value at the schedule's "
+             "previous angle, -2 deg (flightdyn's DATCOM 7.1.2.1, 7.1.2.3 and 7.4.2.1, 7.4.2.3 "
+             "at -2 deg give it within 2 %; at alpha = 0 both the fin term and the wing's K "
+             "C_L,w term are 0); not traced in its source")
 _EXPR = ("$EXPR01/$EXPR02 experimental wing-body data: Digital DATCOM substitutes them for "
          "its estimated wing-body values (DATCOM's experimental-data option); flightdyn "
          "does not use them")
@@ -68,7 +69,10 @@ KNOWN: tuple[tuple, ...] = (
     (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"CL_alphadot", "Cm_alphadot"}, None,
      _DOWNWASH),
     (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"Cm_q"}, None, _TAIL_Q),
-    (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, None, _FIN_P),
+    (r"ex3_damp|ex8_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, {0.0}, _ALPHA0_P),
+    (r"ex7_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, None, _EXPR + " (C_L of $EXPR01 CLWB: "
+     "flightdyn runs at the printed C_L, so at a larger alpha; Digital's C_Y_p and C_n_p "
+     "are ex8's, its estimate at the schedule's alpha)"),
     (r"ex7_damp", {1}, {0.6}, {"Cl_r"}, None, _EXPR + " (C_L of $EXPR01 CLWB)"),
     (r"ex7_damp", {1}, {0.6}, {"Cl_beta"}, {0.0, 2.0}, _EXPR + " (C_L of $EXPR01 CLWB)"),
     (r"ex7_damp", {1}, {0.6}, {"Cn_beta"}, {4.0}, _EXPR + " (C_L of $EXPR01 CLWB)"),

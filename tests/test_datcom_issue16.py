@@ -203,6 +203,27 @@ def test_fin_yaw_rate_terms_by_variant():
         estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=0.1, datcom_variant="x")
 
 
+def test_fin_roll_rate_terms_by_variant():
+    # decks: DATCOM 7.4.2.1, 7.4.2.3 as Digital DATCOM applies them, the arm
+    # z cos(alpha) - l sin(alpha) - z_p with z_p = z; the fin's part of Digital's print is
+    # sample problem 3's total less its wing-body's (ex5) at alpha 2 deg: C_Y_p 0.0008286 -
+    # 0.0004277, C_n_p -0.0001783 + 0.00001763 per deg
+    dig, _ = estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=0.134)
+    fin = {n: dig.derivatives[n].components["fin"] * math.pi / 180 for n in ("CY_p", "Cn_p")}
+    assert fin["CY_p"] == pytest.approx(0.0008286 - 0.0004277, rel=0.02)
+    assert fin["Cn_p"] == pytest.approx(-0.0001783 + 0.00001763, rel=0.03)
+    assert "DATCOM 7.4.2.1" in dig.derivatives["CY_p"].source
+    # at alpha = 0 the arm vanishes; the course's eq. 7.15 and 7.35 keep 2 C_L_alpha,F z_F/b
+    d0, _ = estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=0.0)
+    c0, _ = estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=0.0,
+                               datcom_variant="course")
+    assert d0.derivatives["CY_p"].components["fin"] == pytest.approx(0.0, abs=1e-12)
+    assert d0.derivatives["Cn_p"].components["fin"] == pytest.approx(0.0, abs=1e-12)
+    assert c0.derivatives["CY_p"].components["fin"] > 0.0
+    assert c0.derivatives["Cn_p"].components["fin"] < 0.0
+    assert "course eq. 7.15" in c0.derivatives["CY_p"].source
+
+
 def test_a_body_alone_deck_runs():
     # sample problem 1 (body alone; NALPHA = 11): the body's DATCOM 4.2.1.1, 4.2.2.1, 5.2.1.1
     # and 5.2.3.1 terms: lift, a destabilising moment (Munk), side force -C_L_alpha,B and an

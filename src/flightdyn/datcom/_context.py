@@ -91,6 +91,7 @@ class FinTerms:
     fin_src: str            #: provenance text of the fin lift slope and sidewash
     warnings: tuple[str, ...]
     r1: float = 0.0         #: body half depth at the fin, DATCOM 5.3.1.1's r1 [m] (0: no body)
+    z_F: float = 0.0        #: fin height above the cg, body axes [m] (DATCOM 7.4.2.1's z_p)
 
 
 @dataclass(frozen=True)

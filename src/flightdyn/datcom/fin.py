@@ -69,7 +69,7 @@ def fin_terms(ctx: DatcomContext) -> FinTerms:
     # factor; DATCOM 7.4.3.1-3 (and Digital DATCOM, issue 16) apply it to the yaw-rate terms
     # too, which use k; the roll-rate terms use kr, c1 alone (d sigma/d p neglected)
     kr = k_v * c1 * S_F / S if vt is not None else 0.0
-    return FinTerms(fin, ca, sa, l_Fs, z_Fs, c1, k, kr, fin_src, tuple(fw), r1)
+    return FinTerms(fin, ca, sa, l_Fs, z_Fs, c1, k, kr, fin_src, tuple(fw), r1, z_F)
 
 
 def _fin_aspect_ratio(ctx: DatcomContext, fin: LiftingSurface

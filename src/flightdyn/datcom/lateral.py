@@ -296,8 +296,8 @@ def roll_rate_yawing_moment(ctx: DatcomContext, rd: RollDamping, kf: RateFactor)
 
     Wing (K - 1) C_l_p,W tan(alpha - alpha_0) + (b_w/b)^2 (S_w/S) [K (c_np/C_L)_M C_L,w +
     (Delta C_n_p/theta) theta] as Digital DATCOM SUBRYW assembles it, (c_np/C_L)_M by course
-    eq. 7.57-7.59, the twist term from figure 7.1.2.3-12; stability axes; fin -2 C_L_alpha,F
-    (S_F/S) l_F z_F/b^2 (course eq. 7.35)."""
+    eq. 7.57-7.59, the twist term from figure 7.1.2.3-12; stability axes; fin by
+    :func:`_fin_roll_rate` (DATCOM 7.4.2.3 or course eq. 7.35)."""
     g, w, b, M, A, lam = ctx.geometry, ctx.w, ctx.b, ctx.M, ctx.A, ctx.lam
     L_c4, cosl, fn = ctx.L_c4, ctx.cosl, ctx.fin
     theta_w = math.degrees(_twist(w))                        # deg, negative for washout
@@ -313,15 +313,14 @@ def roll_rate_yawing_moment(ctx: DatcomContext, rd: RollDamping, kf: RateFactor)
     dcnp_t, wt1 = lookup("7.1.2.3-12", lam, A)
     cnp_w = ((kf.K_np - 1.0) * clp_w * math.tan(kf.x_w)
              + rd.scale * (kf.K_np * cnpM * kf.CL_own + dcnp_t * theta_w))
-    ctx.put("Cn_p", {"wing": cnp_w, "fin": -2.0 * fn.kr * fn.l_Fs * fn.z_Fs / b ** 2},
-            "wing DATCOM 7.1.2.3 + fin",
+    fr = _fin_roll_rate(ctx)
+    ctx.put("Cn_p", {"wing": cnp_w, "fin": fr.Cn_p}, "wing DATCOM 7.1.2.3 + fin",
             "wing (K - 1) C_l_p,W tan(alpha - alpha_0) + (b_w/b)^2 (S_w/S) [K (c_np/C_L)_M C_L,w "
             "+ (Delta C_n_p/theta) theta] (DATCOM 7.1.2.3 as Digital DATCOM SUBRYW assembles it; "
             f"(c_np/C_L)_M = {cnpM:.4f} by course eq. 7.57-7.59, twist term {dcnp_t:.4g} per deg "
             f"from figure 7.1.2.3-12 (rate_tables.json), theta = {theta_w:.2f} deg; {kf.k_src}; "
             f"C_L,w = {kf.CL_wa:.4f}, the wing-alone lift at alpha - alpha_0 = "
-            f"{math.degrees(kf.x_w):.2f} deg); stability axes; fin -2 C_L_alpha,F (S_F/S) l_F "
-            "z_F / b^2 (course eq. 7.35)",
+            f"{math.degrees(kf.x_w):.2f} deg); stability axes; fin " + fr.Cn_p_src,
             list(kf.warnings) + wt1 + list(kf.k_warns))
 
 
@@ -330,8 +329,8 @@ def roll_rate_side_force(ctx: DatcomContext, rd: RollDamping, kf: RateFactor) ->
 
     Wing (b_w/b)(S_w/S) [3 sin Gamma (1 - 4 z/b sin Gamma) (C_l_p)_{Gamma=0} + K
     (C_Y_p/C_L)_M C_L,w] as Digital DATCOM SUBRYW assembles it, (C_Y_p/C_L) at C_L = 0, M = 0
-    from figures 7.1.2.1-9A..C with DATCOM's compressibility factor; fin 2 C_L_alpha,F
-    (S_F/S) z_F/b (course eq. 7.15; d sigma/d p neglected)."""
+    from figures 7.1.2.1-9A..C with DATCOM's compressibility factor; fin by
+    :func:`_fin_roll_rate` (DATCOM 7.4.2.1 or course eq. 7.15)."""
     w, S, b, M, A, lam = ctx.w, ctx.S, ctx.b, ctx.M, ctx.A, ctx.lam
     L_c4, cosl, fn = ctx.L_c4, ctx.cosl, ctx.fin
     gam_w = _dihedral(w)
@@ -351,13 +350,13 @@ def roll_rate_side_force(ctx: DatcomContext, rd: RollDamping, kf: RateFactor) ->
                * cyp_cl0)
     cyp_g = 3.0 * math.sin(gam_w) * (1.0 - 2.0 * rd.zr * math.sin(gam_w)) * clp_g0
     cyp_w = (w.area / S) * (w.span / b) * (cyp_g + kf.K_np * cyp_clM * kf.CL_own)
-    ctx.put("CY_p", {"wing": cyp_w, "fin": 2.0 * fn.kr * fn.z_Fs / b}, "wing DATCOM 7.1.2.1 + fin",
+    fr = _fin_roll_rate(ctx)
+    ctx.put("CY_p", {"wing": cyp_w, "fin": fr.CY_p}, "wing DATCOM 7.1.2.1 + fin",
             "wing (b_w/b)(S_w/S) [3 sin Gamma (1 - 4 z/b sin Gamma) (C_l_p)_{Gamma=0} + K "
             "(C_Y_p/C_L)_M C_L,w] (DATCOM 7.1.2.1 as Digital DATCOM SUBRYW assembles it; "
             f"(C_Y_p/C_L) = {cyp_cl0:.4f} at C_L = 0, M = 0 from figures 7.1.2.1-9A..C "
             f"(rate_tables.json), {cyp_clM:.4f} with DATCOM's compressibility factor; "
-            f"{kf.k_src}; C_L,w = {kf.CL_wa:.4f}); fin 2 C_L_alpha,F (S_F/S) z_F/b (course eq. "
-            "7.15; d sigma/d p neglected)",
+            f"{kf.k_src}; C_L,w = {kf.CL_wa:.4f}); fin " + fr.CY_p_src,
             list(kf.warnings) + wy1 + wy2 + wy3 + list(kf.k_warns))
 
 
@@ -453,3 +452,48 @@ def _fin_yaw_rate_lift(ctx: DatcomContext) -> tuple[float, str]:
         return fn.k, ("C_L_alpha,F (1 + d sigma/d beta) eta_v (S_F/S) (the sidewash factor, "
                       "datcom_variant 'digital')")
     return fn.kr, "C_L_alpha,F (S_F/S) (no sidewash factor, datcom_variant 'course')"
+
+
+@dataclass(frozen=True)
+class _FinRollRate:
+    """The fin's roll-rate terms and their sources (:func:`_fin_roll_rate`)."""
+
+    CY_p: float
+    Cn_p: float
+    CY_p_src: str
+    Cn_p_src: str
+
+
+def _fin_roll_rate(ctx: DatcomContext) -> _FinRollRate:
+    """The fin's C_Y_p and C_n_p [per rad of p b/2V, stability axes].
+
+    ``aero.datcom_variant = "digital"`` (decks): DATCOM 7.4.2.1 and 7.4.2.3 as Digital
+    DATCOM CLRDER/SUBRYW apply them, with the fin's own side-force derivative (C_Y_beta)_V
+    = -k_v C_L_alpha,F (1 + d sigma/d beta) eta_v S_F/S (DATCOM 5.3.1.1, figure
+    5.3.1.1-22A..D),
+
+        (C_Y_p)_V = 2 (C_Y_beta)_V (z cos alpha - l sin alpha - z_p)/b,
+        (C_n_p)_V = -(2/b^2) (l cos alpha + z sin alpha)(z cos alpha - l sin alpha - z_p)
+                    (C_Y_beta)_V,
+
+    l, z the fin's MAC quarter chord aft of and above the cg in body axes and z_p = z (as
+    Digital evaluates it: both terms from its one fin height), so both vanish at alpha = 0.
+    ``"course"`` (geometry files): course eq. 7.15 and 7.35, 2 C_L_alpha,F (S_F/S) z_F/b and
+    -2 C_L_alpha,F (S_F/S) l_F z_F/b^2 with the stability-axis arms (d sigma/d p neglected).
+    """
+    fn, b = ctx.fin, ctx.b
+    if ctx.aero.datcom_variant == "digital":
+        dz = fn.z_Fs - fn.z_F                      # z cos(alpha) - l sin(alpha) - z_p
+        return _FinRollRate(
+            -2.0 * fn.k * dz / b, 2.0 * fn.k * fn.l_Fs * dz / b ** 2,
+            "2 (C_Y_beta)_V (z cos alpha - l sin alpha - z_p)/b (DATCOM 7.4.2.1 as Digital "
+            f"DATCOM applies it, z_p = z; z cos alpha - l sin alpha - z_p = {dz:.4g} m; "
+            "datcom_variant 'digital')",
+            "-2 (C_Y_beta)_V (l cos alpha + z sin alpha)(z cos alpha - l sin alpha - z_p)/b^2 "
+            f"(DATCOM 7.4.2.3 as Digital DATCOM applies it, z_p = z; {dz:.4g} m; "
+            "datcom_variant 'digital')")
+    return _FinRollRate(
+        2.0 * fn.kr * fn.z_Fs / b, -2.0 * fn.kr * fn.l_Fs * fn.z_Fs / b ** 2,
+        "2 C_L_alpha,F (S_F/S) z_F/b (course eq. 7.15; d sigma/d p neglected; "
+        "datcom_variant 'course')",
+        "-2 C_L_alpha,F (S_F/S) l_F z_F / b^2 (course eq. 7.35; datcom_variant 'course')")
