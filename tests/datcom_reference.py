@@ -28,14 +28,15 @@ BEGIN, END = "<!-- agreement-table:begin -->", "<!-- agreement-table:end -->"
 # are explained at length in docs/datcom.md ("Remaining differences").
 _TWO_PANEL = ("two-panel planform (cranked TYPE 3, double delta TYPE 2): Digital DATCOM "
               "evaluates DATCOM 4.1.3.4 / 4.1.4.3 for the two panels; flightdyn takes one "
-              "equivalent trapezoid (issue 16 item 6)")
+              "equivalent trapezoid (issue 16 item 6); C_n_beta follows, through the wing's "
+              "C_m/C_N in SUBLAT's x (DATCOM 5.1.3.1)")
 _NONLINEAR_LIFT = ("Digital prints the local slope of its non-linear C_L(alpha) and C_m(alpha) "
                    "(DATCOM 4.1.3.3, 4.1.4.3 with the section's camber and CLMAX); flightdyn's "
                    "lift and moment are linear in alpha")
-_WING_SIDESLIP = ("wing-alone sideslip derivatives of a 55 deg swept, cambered, exposed wing "
-                  "(DATCOM 5.1.1.1, 5.2.1.1, 5.1.2.1): Digital's C_Y_beta, C_n_beta carry "
-                  "the lift of its non-linear C_L(alpha) and its C_l_beta the camber and "
-                  "twist terms; not traced further")
+_WING_SIDESLIP = ("wing-alone C_l_beta of a 55 deg swept, cambered, exposed wing of aspect "
+                  "ratio 1.8 (DATCOM 5.1.2.1, figures 5.1.2.1-27/-28A/-28B as SUBLAT reads "
+                  "them): 15 % below Digital's at every alpha; not traced further (the same "
+                  "charts agree within 1 % on ex3's 45 deg wing)")
 _CMA_ALPHA = ("C_m_alpha constant in alpha where Digital's varies: its CMA is the local slope "
               "of C_m(alpha) with the non-linear wing-body lift and the downwash varying with "
               "alpha (DATCOM 4.3.2.1, 4.4.1; issue 16 item 6)")
@@ -61,9 +62,9 @@ _CNP_WING = ("wing C_n_p (DATCOM 7.1.2.3) at C_L 0.125: 9 % above Digital's; the
              "drag-due-to-lift term, not traced")
 
 KNOWN: tuple[tuple, ...] = (
-    (r"ex2", {2, 3}, {0.6}, {"CL_alpha", "Cm_alpha", "CY_beta", "Cn_beta"}, None, _TWO_PANEL),
+    (r"ex2", {2, 3}, {0.6}, {"CL_alpha", "Cm_alpha", "Cn_beta"}, None, _TWO_PANEL),
     (r"ex2", {1}, {0.6}, {"CL_alpha", "Cm_alpha"}, {2.0, 4.0}, _NONLINEAR_LIFT),
-    (r"ex2", {1}, {0.6}, {"CY_beta", "Cn_beta", "Cl_beta"}, None, _WING_SIDESLIP),
+    (r"ex2", {1}, {0.6}, {"Cl_beta"}, None, _WING_SIDESLIP),
     (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"Cm_alpha"}, {2.0, 4.0}, _CMA_ALPHA),
     (r"ex5|ex6", {1}, {0.6}, {"Cm_alpha"}, None, _CMA_WB),
     (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"CL_alphadot", "Cm_alphadot"}, None,
@@ -75,7 +76,6 @@ KNOWN: tuple[tuple, ...] = (
      "are ex8's, its estimate at the schedule's alpha)"),
     (r"ex7_damp", {1}, {0.6}, {"Cl_r"}, None, _EXPR + " (C_L of $EXPR01 CLWB)"),
     (r"ex7_damp", {1}, {0.6}, {"Cl_beta"}, {0.0, 2.0}, _EXPR + " (C_L of $EXPR01 CLWB)"),
-    (r"ex7_damp", {1}, {0.6}, {"Cn_beta"}, {4.0}, _EXPR + " (C_L of $EXPR01 CLWB)"),
     (r"ex3$", {2}, {0.6}, {"Cm_alpha"}, None, _EXPR),
     (r"ex3_damp", {1}, {0.8}, {"Cm_alpha", "CL_q", "CY_p", "Cn_p", "Cn_r", "Cl_r"}, None,
      _TRANSONIC),

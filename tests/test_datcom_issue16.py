@@ -224,6 +224,26 @@ def test_fin_roll_rate_terms_by_variant():
     assert "course eq. 7.15" in c0.derivatives["CY_p"].source
 
 
+def test_wing_sideslip_terms_by_variant():
+    # decks: DATCOM 5.1.1.1 and 5.1.3.1 as Digital DATCOM's SUBLAT evaluates them; a
+    # two-panel wing takes the sweep of the root-to-tip quarter-chord line: ex2 case 3's
+    # wing, LE 75.1 deg over 0.48 ft and 55 deg over 1.11 ft, chords 4.01 and 0.64 ft
+    from flightdyn.datcom.wing_sideslip import equivalent_sweep
+    inp = deck_to_case(parse_deck((DIGITAL / "ex2.inp").read_text()).cases[2], "ex2")
+    dx = 0.48 * math.tan(math.radians(75.1)) + 1.11 * math.tan(math.radians(55.0))
+    want = math.atan((dx + 0.25 * (0.64 - 4.01)) / 1.59)
+    assert equivalent_sweep(inp.geometry.wing, 0.25) == pytest.approx(want, rel=1e-9)
+    dig, _ = estimate_deck_file(DIGITAL / "ex2.inp", case=1, CL=0.135)
+    crs, _ = estimate_deck_file(DIGITAL / "ex2.inp", case=1, CL=0.135,
+                                datcom_variant="course")
+    assert "SUBLAT" in dig.derivatives["CY_beta"].source
+    assert "SUBLAT" not in crs.derivatives["CY_beta"].source
+    # the course's form on the wing's own area: (S/S_w) times the reference-area form,
+    # without the compressibility factor
+    ratio = crs.derivatives["CY_beta"].value / dig.derivatives["CY_beta"].value
+    assert ratio > 1.3
+
+
 def test_a_body_alone_deck_runs():
     # sample problem 1 (body alone; NALPHA = 11): the body's DATCOM 4.2.1.1, 4.2.2.1, 5.2.1.1
     # and 5.2.3.1 terms: lift, a destabilising moment (Munk), side force -C_L_alpha,B and an

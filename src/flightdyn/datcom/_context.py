@@ -128,6 +128,8 @@ class DatcomContext:
     trim: Trim | None = None
     centre: AeroCentre | None = None
     fin: FinTerms | None = None
+    wing_cm0: float = 0.0           #: the wing's zero-lift C_m on S, c (a deck's CMO, 4.1.4.1)
+    deck_chord: float | None = None  #: a deck's CBARR in its own length unit (SUBLAT's x)
 
     @classmethod
     def build(cls, geometry: AircraftGeometry, condition: FlightCondition,

@@ -84,6 +84,7 @@ def datcom_derivatives(geometry: AircraftGeometry, condition: FlightCondition,
                        alpha_given: bool = False, reynolds_per_length: float | None = None,
                        fin_body_radius: float | None = None,
                        wing_body_radius: float | None = None,
+                       wing_cm0: float = 0.0, deck_chord: float | None = None,
                        name: str | None = None, title: str | None = None) -> DatcomResult:
     """Estimate the complete non-dimensional derivative set (module docstring).
 
@@ -98,13 +99,17 @@ def datcom_derivatives(geometry: AircraftGeometry, condition: FlightCondition,
     SSPNE); by default the fuselage's half depth at the fin's MAC quarter chord.
     ``wing_body_radius`` [m] likewise is the body's half width at the wing, where the exposed
     panel begins (a deck's wing SSPN - SSPNE); by default the fuselage's equivalent radius at
-    the wing root's quarter chord.
+    the wing root's quarter chord. ``wing_cm0`` (the wing's zero-lift C_m on S and c) and
+    ``deck_chord`` (a deck's CBARR in the deck's own length unit) enter the wing's C_n_beta
+    as Digital DATCOM's SUBLAT takes it (``aero.datcom_variant = "digital"``,
+    :mod:`flightdyn.datcom.wing_sideslip`).
     """
     ctx = DatcomContext.build(geometry, condition, mass, aero, CL=CL, CD0_wing=CD0_wing,
                               alpha_given=alpha_given,
                               reynolds_per_length=reynolds_per_length,
                               fin_body_radius=fin_body_radius,
                               wing_body_radius=wing_body_radius)
+    ctx = replace(ctx, wing_cm0=float(wing_cm0), deck_chord=deck_chord)
     ctx = longitudinal_derivatives(ctx)      # CL_alpha ... Cm_alphadot
     elevator(ctx)                            # CL_de, Cm_de
     ctx = replace(ctx, fin=fin_terms(ctx))

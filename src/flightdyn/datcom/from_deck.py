@@ -35,6 +35,7 @@ from ..errors import InputError
 from ..estimation.longitudinal import AeroInputs
 from ..validation import check
 from .deck import DatcomInput, deck_to_case, load_deck, parse_deck
+from .deck_schema import DIM_UNITS
 from .estimate import DatcomResult, datcom_derivatives
 from .results import AlphaPoint
 
@@ -121,7 +122,8 @@ def _estimate_deck(inp: DatcomInput, mach_index: int, altitude_index: int | None
                if wgp.get("exposed_semispan") and g.fuselage is not None else None)
         res = datcom_derivatives(g, cond, None, aero, CL=CL, CD0_wing=CD0_wing,
                                  reynolds_per_length=rn, fin_body_radius=r1,
-                                 wing_body_radius=r_w,
+                                 wing_body_radius=r_w, wing_cm0=_wing_cm0(inp)[0],
+                                 deck_chord=g.reference_geometry().c / DIM_UNITS[inp.dim],
                                  name=inp.caseid or "deck case",
                                  title=inp.caseid or "Digital DATCOM deck case")
     notes = [f"deck case at Mach {mach:g}, altitude {alt:g} m (ISA), C_L = {CL:.4g}"] + drag_notes

@@ -27,6 +27,7 @@ from ._context import DEG, DatcomContext, _reynolds_per_length
 from .body import body_directional, body_side_force, body_sweep_factor, wing_position_dihedral
 from .charts import lookup
 from .planform import _dihedral, _twist, suction_oswald, twist_drag_factors
+from .wing_sideslip import wing_alone_lift, wing_side_force, wing_yawing_moment
 
 
 @dataclass(frozen=True)
@@ -77,15 +78,19 @@ def side_force(ctx: DatcomContext) -> None:
     the wing's own area and lift) - 0.0001 |Gamma[deg]| per deg (dihedral); body course eq.
     7.48 (:func:`~flightdyn.datcom.body.body_side_force`); fin course eq. 7.15."""
     w, S, A, L_c4, cosl, fn = ctx.w, ctx.S, ctx.A, ctx.L_c4, ctx.cosl, ctx.fin
-    CL_w_own = ctx.trim.CL * S / w.area
-    tl4, sl4 = math.tan(L_c4), math.sin(L_c4)
-    cy_b_cl2 = CL_w_own ** 2 * 6.0 * tl4 * sl4 / (math.pi * A * (A + 4.0 * cosl)) * w.area / S
-    cy_b_wing = cy_b_cl2 - 0.0001 * abs(math.degrees(_dihedral(w))) / DEG
+    if ctx.aero.datcom_variant == "digital":
+        cy_b_wing, wtxt = wing_side_force(ctx, wing_alone_lift(ctx))
+    else:
+        CL_w_own = ctx.trim.CL * S / w.area
+        tl4, sl4 = math.tan(L_c4), math.sin(L_c4)
+        cy_b_cl2 = (CL_w_own ** 2 * 6.0 * tl4 * sl4 / (math.pi * A * (A + 4.0 * cosl))
+                    * w.area / S)
+        cy_b_wing = cy_b_cl2 - 0.0001 * abs(math.degrees(_dihedral(w))) / DEG
+        wtxt = ("wing C_L,w^2 6 tan L sin L/(pi A (A + 4 cos L)) (S_w/S) - 0.0001 |Gamma[deg]| "
+                f"per deg (DATCOM 5.1.1.1; C_L^2 term {cy_b_cl2:.3g})")
     cy_b_body, bw = body_side_force(ctx)
     ctx.put("CY_beta", {"wing": cy_b_wing, "body": cy_b_body, "fin": -fn.k}, "wing + body + fin",
-            "wing C_L,w^2 6 tan L sin L/(pi A (A + 4 cos L)) (S_w/S) - 0.0001 |Gamma[deg]| per "
-            f"deg (DATCOM 5.1.1.1; C_L^2 term {cy_b_cl2:.3g}); body -2 K_i S_0/S (course "
-            "eq. 7.48); fin -C_L_alpha,F (1 + d sigma/d beta) eta_v S_F/S (course eq. 7.15). "
+            wtxt + "; body -2 K_i S_0/S (course eq. 7.48); fin -C_L_alpha,F (1 + d sigma/d beta) eta_v S_F/S (course eq. 7.15). "
             + fn.fin_src, bw + list(fn.warnings))
 
 
@@ -131,19 +136,22 @@ def directional_stability(ctx: DatcomContext) -> None:
     wing's area and span."""
     w, S, b, A, L_c4, cosl, fn = ctx.w, ctx.S, ctx.b, ctx.A, ctx.L_c4, ctx.cosl, ctx.fin
     cnb_body, nb_src, nbw = body_directional(ctx)
-    CL_w_own = ctx.trim.CL * S / w.area
-    tl4, sl4 = math.tan(L_c4), math.sin(L_c4)
-    x_bar = (w.x_ac - ctx.x_cg) / w.mac
-    cnb_wing = (CL_w_own ** 2 * (1.0 / (4.0 * math.pi * A) - tl4 / (math.pi * A * (A + 4.0 * cosl))
-                                 * (cosl - A / 2.0 - A * A / (8.0 * cosl) + 6.0 * x_bar * sl4 / A))
-                * w.area * w.span / (S * b))
+    if ctx.aero.datcom_variant == "digital":
+        cnb_wing, wtxt = wing_yawing_moment(ctx, wing_alone_lift(ctx))
+    else:
+        CL_w_own = ctx.trim.CL * S / w.area
+        tl4, sl4 = math.tan(L_c4), math.sin(L_c4)
+        x_bar = (w.x_ac - ctx.x_cg) / w.mac
+        cnb_wing = (CL_w_own ** 2 * (1.0 / (4.0 * math.pi * A) - tl4 / (math.pi * A * (
+            A + 4.0 * cosl)) * (cosl - A / 2.0 - A * A / (8.0 * cosl) + 6.0 * x_bar * sl4 / A))
+            * w.area * w.span / (S * b))
+        wtxt = ("wing C_L,w^2 [1/(4 pi A) - tan L/(pi A (A + 4 cos L)) (cos L - A/2 - A^2/(8 "
+                "cos L) + 6 x sin L/A)] (S_w b_w)/(S b) (DATCOM 5.1.3.1, low-speed form; x = "
+                f"{x_bar:.3f}, the wing's a.c. aft of the cg over its MAC)")
     ctx.put("Cn_beta", {"fin": fn.k * fn.l_Fs / b, "body": cnb_body, "wing": cnb_wing},
             "fin + body + wing",
             "fin C_L_alpha,F (1 + d sigma/d beta) eta_v S_F l_F/(S b) (course eq. 7.35, 7.46); "
-            + nb_src + "; wing C_L,w^2 [1/(4 pi A) - tan L/(pi A (A + 4 cos L)) (cos L - A/2 - "
-            f"A^2/(8 cos L) + 6 x sin L/A)] (S_w b_w)/(S b) (DATCOM 5.1.3.1, low-speed form; x = "
-            f"{x_bar:.3f}, the wing's a.c. aft of the cg over its MAC)",
-            list(fn.warnings) + nbw)
+            + nb_src + "; " + wtxt, list(fn.warnings) + nbw)
 
 
 # ------------------------------------------------------------------ roll rate
@@ -202,9 +210,8 @@ def wing_rate_factor(ctx: DatcomContext) -> RateFactor:
     C_L,w S/S_w), converted to S and b as C_l_p is."""
     w, aero, S, A = ctx.w, ctx.aero, ctx.S, ctx.A
     lf, tr = ctx.lift, ctx.trim
-    wb = lf.wb
     rw: list[str] = []
-    a_wing = wb["a_e"] if wb is not None else lf.a_w        # per rad, on S
+    a_wing = lf.wb["a_e"] if lf.wb is not None else lf.a_w  # per rad, on S
     x_w = tr.alpha_e + w.incidence - aero.alpha_zero_lift   # wing angle from zero lift
     CL_wa = a_wing * x_w                                     # wing-alone C_L on S
     CL_own = CL_wa * S / w.area

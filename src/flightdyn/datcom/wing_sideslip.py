@@ -1,0 +1,106 @@
+"""The wing-alone sideslip derivatives C_Y_beta and C_n_beta of DATCOM 5.1.1.1 and 5.1.3.1 as
+Digital DATCOM's SUBLAT evaluates them (``aero.datcom_variant = "digital"``, the default for
+decks; :mod:`flightdyn.datcom.lateral` keeps the course's low-speed forms for ``"course"``).
+
+What SUBLAT does differently from the low-speed forms (read from its source, the public-domain
+Digital DATCOM, one subroutine per file in arktools/aircraft-datcom; facts, not code):
+
+* both terms carry DATCOM's compressibility factors, with B = sqrt(1 - M^2 cos^2 L_c/4):
+  (A + 4 cos L)/(A B + 4 cos L) on C_Y_beta/C_L (5.1.1.1) and on C_n_beta/C_L^2 also
+  ((A B)^2 + 4 A B cos L - 8 cos^2 L)/(A^2 + 4 A cos L - 8 cos^2 L) (5.1.3.1);
+* C_Y_beta is C_L^2 times the chart form with C_L the wing's lift coefficient on the
+  reference area (no conversion to the wing's own area);
+* C_n_beta is C_L^2 times the chart form on the wing's exposed area and theoretical span,
+  (2 SSPN) S_ref/(b_ref S_e), and its x-bar/c is the wing-alone C_m/C_N (about the cg)
+  divided once more by CBARR in the deck's length unit (DATCOM's x-bar is positive for the
+  a.c. aft of the cg; C_m/C_N has the opposite sign);
+* a two-panel planform (TYPE 2 double delta, TYPE 3 cranked) enters with its overall aspect
+  ratio and the sweep of the straight line from the root chord's quarter chord to the tip
+  chord's (:func:`equivalent_sweep`).
+
+Checked against Digital's print of sample problem 2 (the 55 deg swept, cambered, exposed
+wing of case 1 and the cranked and double-delta wings of cases 2 and 3) and problem 3's
+wing alone (tests/test_datcom_reference.py).
+"""
+
+from __future__ import annotations
+
+import math
+
+from ..geometry import LiftingSurface
+from ._context import DEG, DatcomContext
+from .planform import _dihedral
+
+
+def equivalent_sweep(w: LiftingSurface, frac: float) -> float:
+    """Sweep [rad] of the line from the root chord's point at ``frac`` to the tip chord's:
+    a single panel's own sweep; for a two-panel planform the sweep Digital DATCOM's lateral
+    routines take (DATCOM 5.1.1.1, 5.1.3.1 for non-straight-tapered wings, as in SUBLAT)."""
+    if len(w.panels) == 1:
+        return w.panels[0].sweep(frac)
+    root, tip = w.panels[0].root_chord, w.panels[-1].tip_chord
+    dx = sum(p.span * math.tan(p.sweep_le) for p in w.panels)
+    return math.atan((dx + frac * (tip - root)) / sum(p.span for p in w.panels))
+
+
+def wing_alone_lift(ctx: DatcomContext) -> float:
+    """Digital DATCOM's wing-alone lift coefficient on S at the trim alpha: the wing-alone
+    lift slope (with the DATCOM wing-body, the exposed panel's C_L_alpha,e S_e/S, Digital's
+    DYN(45)) times the wing's angle from zero lift."""
+    w, lf = ctx.w, ctx.lift
+    a_wing = lf.wb["a_e"] if lf.wb is not None else lf.a_w        # per rad, on S
+    return a_wing * (ctx.trim.alpha_e + w.incidence - ctx.aero.alpha_zero_lift)
+
+
+def _factors(ctx: DatcomContext) -> tuple[float, float, float, float]:
+    """(A, L, cos L, B) of SUBLAT: the overall aspect ratio, the equivalent quarter-chord
+    sweep, its cosine and B = sqrt(1 - M^2 cos^2 L)."""
+    L = equivalent_sweep(ctx.w, 0.25)
+    cosl = math.cos(L)
+    return ctx.A, L, cosl, math.sqrt(1.0 - (ctx.M * cosl) ** 2)
+
+
+def wing_side_force(ctx: DatcomContext, CL_w: float) -> tuple[float, str]:
+    """Wing C_Y_beta [per rad] at the wing's lift coefficient ``CL_w`` on S (DATCOM 5.1.1.1
+    as SUBLAT): C_L^2 6 tan L sin L/(pi A (A + 4 cos L)) (A + 4 cos L)/(A B + 4 cos L) -
+    0.0001 |Gamma[deg]| per deg. Returns (value, source text)."""
+    A, L, cosl, B = _factors(ctx)
+    form = 6.0 * math.tan(L) * math.sin(L) / (math.pi * A * (A + 4.0 * cosl))
+    comp = (A + 4.0 * cosl) / (A * B + 4.0 * cosl)
+    gam = abs(math.degrees(_dihedral(ctx.w)))
+    val = comp * form * CL_w ** 2 - 0.0001 * gam / DEG
+    return val, (f"wing C_L^2 6 tan L sin L/(pi A (A + 4 cos L)) (A + 4 cos L)/(A B + 4 cos L) "
+                 f"- 0.0001 |Gamma[deg]| per deg (DATCOM 5.1.1.1 as Digital DATCOM SUBLAT: "
+                 f"C_L = {CL_w:.4g} on S, L = {math.degrees(L):.2f} deg the root-to-tip "
+                 f"quarter-chord sweep, A = {A:.3f}, compressibility factor {comp:.4f}; "
+                 "datcom_variant 'digital')")
+
+
+def wing_yawing_moment(ctx: DatcomContext, CL_w: float) -> tuple[float, str]:
+    """Wing C_n_beta [per rad] at the wing's lift coefficient ``CL_w`` on S (DATCOM 5.1.3.1
+    as SUBLAT, module docstring): C_L^2 [1/(4 pi A) - tan L/(pi A (A + 4 cos L)) (cos L -
+    A/2 - A^2/(8 cos L) + 6 x sin L/A)] times the two compressibility factors, on the
+    exposed area and the theoretical span; x = (C_m/C_N)/CBARR as SUBLAT takes it, C_m/C_N =
+    C_m0/C_L + (x_cg - x_ac)/c with the wing's MAC quarter chord and ``ctx.wing_cm0``;
+    ``ctx.deck_chord`` is CBARR in the deck's length unit (without it, CBARR = 1). Returns
+    (value, source text)."""
+    w, g = ctx.w, ctx.geometry
+    A, L, cosl, B = _factors(ctx)
+    ref_c = g.reference_geometry().c
+    cm_cn = (ctx.wing_cm0 / CL_w if CL_w else 0.0) + (ctx.x_cg - w.x_ac) / ref_c
+    x = cm_cn / (ctx.deck_chord or 1.0)
+    tl, sl = abs(math.tan(L)), abs(math.sin(L))
+    form = (1.0 / (4.0 * math.pi * A) - tl / (math.pi * A * (A + 4.0 * cosl))
+            * (cosl - A / 2.0 - A * A / (8.0 * cosl) + 6.0 * x * sl / A))
+    comp = ((A + 4.0 * cosl) / (A * B + 4.0 * cosl)
+            * ((A * B) ** 2 + 4.0 * A * B * cosl - 8.0 * cosl ** 2)
+            / (A * A + 4.0 * A * cosl - 8.0 * cosl ** 2))
+    wb = ctx.lift.wb if ctx.lift is not None else None
+    S_e = wb["exposed"].area if wb else w.area
+    val = comp * form * CL_w ** 2 * w.span * ctx.S / (ctx.b * S_e)
+    return val, ("wing C_L^2 [1/(4 pi A) - tan L/(pi A (A + 4 cos L)) (cos L - A/2 - A^2/(8 "
+                 "cos L) + 6 x sin L/A)] with DATCOM's compressibility factors (DATCOM 5.1.3.1 "
+                 f"as Digital DATCOM SUBLAT: C_L = {CL_w:.4g} on S, on the exposed area "
+                 f"{S_e:.4g} m^2 and the span, L = {math.degrees(L):.2f} deg, factor "
+                 f"{comp:.4f}, x = (C_m/C_N)/CBARR = {x:.4f} as SUBLAT takes it; "
+                 "datcom_variant 'digital')")
