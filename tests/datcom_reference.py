@@ -26,17 +26,19 @@ BEGIN, END = "<!-- agreement-table:begin -->", "<!-- agreement-table:end -->"
 # A point matched here is a strict xfail: it must miss the 10 % (if it agrees, the entry is
 # wrong and the test says so). The reasons name the DATCOM section and the difference; they
 # are explained at length in docs/datcom.md ("Remaining differences").
-_TWO_PANEL = ("two-panel planform (cranked TYPE 3, double delta TYPE 2): Digital DATCOM "
-              "evaluates DATCOM 4.1.3.4 / 4.1.4.3 for the two panels; flightdyn takes one "
-              "equivalent trapezoid (issue 16 item 6); C_n_beta follows, through the wing's "
-              "C_m/C_N in SUBLAT's x (DATCOM 5.1.3.1)")
+_TWO_PANEL = ("two-panel planform (cranked TYPE 3, double delta TYPE 2): Digital DATCOM's "
+              "printed C_L_alpha of these low-aspect-ratio wings (A = 1.6) is the slope of its "
+              "non-linear lift curve (DATCOM 4.1.3.3, 4.1.3.4; WTLIFT's low-aspect-ratio "
+              "branch), above the Helmbold form of the whole wing (4.1.3.2) and of its two "
+              "panels (4.1.3.4), and its a.c. is found for the two panels (4.1.4.3); "
+              "flightdyn takes one equivalent trapezoid (issue 16 item 6)")
+_TWO_PANEL_CNB = ("wing C_n_beta of a two-panel planform (DATCOM 5.1.3.1 as SUBLAT): its x = "
+                  "(C_m/C_N)/CBARR carries the wing's a.c., which Digital finds for the two "
+                  "panels (DATCOM 4.1.4.3: its printed dC_m/dC_L -0.402, flightdyn's -0.257 "
+                  "with the equivalent trapezoid's MAC quarter chord); 10-12 % low")
 _NONLINEAR_LIFT = ("Digital prints the local slope of its non-linear C_L(alpha) and C_m(alpha) "
                    "(DATCOM 4.1.3.3, 4.1.4.3 with the section's camber and CLMAX); flightdyn's "
                    "lift and moment are linear in alpha")
-_WING_SIDESLIP = ("wing-alone C_l_beta of a 55 deg swept, cambered, exposed wing of aspect "
-                  "ratio 1.8 (DATCOM 5.1.2.1, figures 5.1.2.1-27/-28A/-28B as SUBLAT reads "
-                  "them): 15 % below Digital's at every alpha; not traced further (the same "
-                  "charts agree within 1 % on ex3's 45 deg wing)")
 _CMA_ALPHA = ("C_m_alpha constant in alpha where Digital's varies: its CMA is the local slope "
               "of C_m(alpha) with the non-linear wing-body lift and the downwash varying with "
               "alpha (DATCOM 4.3.2.1, 4.4.1; issue 16 item 6)")
@@ -62,9 +64,10 @@ _CNP_WING = ("wing C_n_p (DATCOM 7.1.2.3) at C_L 0.125: 9 % above Digital's; the
              "drag-due-to-lift term, not traced")
 
 KNOWN: tuple[tuple, ...] = (
-    (r"ex2", {2, 3}, {0.6}, {"CL_alpha", "Cm_alpha", "Cn_beta"}, None, _TWO_PANEL),
+    (r"ex2", {2, 3}, {0.6}, {"CL_alpha", "Cm_alpha"}, None, _TWO_PANEL),
+    (r"ex2", {2}, {0.6}, {"Cn_beta"}, {2.0, 4.0}, _TWO_PANEL_CNB),
+    (r"ex2", {3}, {0.6}, {"Cn_beta"}, None, _TWO_PANEL_CNB),
     (r"ex2", {1}, {0.6}, {"CL_alpha", "Cm_alpha"}, {2.0, 4.0}, _NONLINEAR_LIFT),
-    (r"ex2", {1}, {0.6}, {"Cl_beta"}, None, _WING_SIDESLIP),
     (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"Cm_alpha"}, {2.0, 4.0}, _CMA_ALPHA),
     (r"ex5|ex6", {1}, {0.6}, {"Cm_alpha"}, None, _CMA_WB),
     (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"CL_alphadot", "Cm_alphadot"}, None,

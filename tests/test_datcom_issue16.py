@@ -226,13 +226,18 @@ def test_fin_roll_rate_terms_by_variant():
 
 def test_wing_sideslip_terms_by_variant():
     # decks: DATCOM 5.1.1.1 and 5.1.3.1 as Digital DATCOM's SUBLAT evaluates them; a
-    # two-panel wing takes the sweep of the root-to-tip quarter-chord line: ex2 case 3's
-    # wing, LE 75.1 deg over 0.48 ft and 55 deg over 1.11 ft, chords 4.01 and 0.64 ft
+    # two-panel wing takes the sweep whose cosine is the panels' area-weighted mean cosine
+    # (Digital's WTGEOM): ex2 case 3's wing, LE 75.1 deg over 0.48 ft (chords 4.01, 2.24 ft)
+    # and 55 deg over 1.11 ft (2.24, 0.64 ft)
     from flightdyn.datcom.wing_sideslip import equivalent_sweep
     inp = deck_to_case(parse_deck((DIGITAL / "ex2.inp").read_text()).cases[2], "ex2")
-    dx = 0.48 * math.tan(math.radians(75.1)) + 1.11 * math.tan(math.radians(55.0))
-    want = math.atan((dx + 0.25 * (0.64 - 4.01)) / 1.59)
-    assert equivalent_sweep(inp.geometry.wing, 0.25) == pytest.approx(want, rel=1e-9)
+
+    def c4(span, cr, ct, le):      # quarter-chord sweep of a trapezoid from its LE sweep
+        return math.atan(math.tan(math.radians(le)) - 0.25 * (cr - ct) / span)
+    s_i, s_o = 0.48 * (4.01 + 2.24) / 2, 1.11 * (2.24 + 0.64) / 2
+    cos = (s_i * math.cos(c4(0.48, 4.01, 2.24, 75.1))
+           + s_o * math.cos(c4(1.11, 2.24, 0.64, 55.0))) / (s_i + s_o)
+    assert equivalent_sweep(inp.geometry.wing, 0.25) == pytest.approx(math.acos(cos), rel=1e-9)
     dig, _ = estimate_deck_file(DIGITAL / "ex2.inp", case=1, CL=0.135)
     crs, _ = estimate_deck_file(DIGITAL / "ex2.inp", case=1, CL=0.135,
                                 datcom_variant="course")

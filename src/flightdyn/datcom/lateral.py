@@ -27,7 +27,8 @@ from ._context import DEG, DatcomContext, _reynolds_per_length
 from .body import body_directional, body_side_force, body_sweep_factor, wing_position_dihedral
 from .charts import lookup
 from .planform import _dihedral, _twist, suction_oswald, twist_drag_factors
-from .wing_sideslip import wing_alone_lift, wing_side_force, wing_yawing_moment
+from .wing_sideslip import (two_panel_dihedral_effect, wing_alone_lift, wing_side_force,
+                            wing_yawing_moment)
 
 
 @dataclass(frozen=True)
@@ -98,7 +99,8 @@ def dihedral_effect(ctx: DatcomContext) -> None:
     """C_l_beta = wing charts + body position + fin (puts ``Cl_beta``).
 
     Wing: C_L((Cl_b/C_L)_L K_ML + (Cl_b/C_L)_A) + theta tan L (dCl_b/theta tan L) + Gamma
-    (Cl_b/Gamma) K_MG (DATCOM 5.1.2.1, figures 5.1.2.1-27 to -30B), the sweep term times the
+    (Cl_b/Gamma) K_MG (DATCOM 5.1.2.1, figures 5.1.2.1-27 to -30B) on the wing's own lift,
+    area and span (S_w b_w)/(S b), as Digital DATCOM's SUBLAT converts it; the sweep term times the
     body's K_f (DATCOM 5.2.2.1); wing-body 1.2 sqrt(A) (z_w/b)(2d/b) per deg (DATCOM
     5.2.2.1); fin -C_Y_beta,F z_F/b (course eq. 7.25)."""
     w, S, b, M, A, lam = ctx.w, ctx.S, ctx.b, ctx.M, ctx.A, ctx.lam
@@ -114,10 +116,17 @@ def dihedral_effect(ctx: DatcomContext) -> None:
     theta_deg = math.degrees(_twist(w))
     gamma_deg = math.degrees(_dihedral(w))
     kf, w7, kf_txt = body_sweep_factor(ctx)
-    clb_w_deg = (CLw * (swp * kml * kf + cla_) + theta_deg * math.tan(L_c4) * tw
-                 + gamma_deg * gam * kmg) * w.area / S
+    # the charts are per unit of the wing's own lift, on its own area and span (DATCOM
+    # 5.1.2.1): C_L S/S_w times (S_w b_w)/(S b), as Digital DATCOM's SUBLAT converts them
+    clb_w_deg = ((CLw * S / w.area * (swp * kml * kf + cla_) + theta_deg * math.tan(L_c4) * tw
+                  + gamma_deg * gam * kmg) * w.area * w.span / (S * b))
+    clb_w = clb_w_deg / DEG
+    if ctx.aero.datcom_variant == "digital" and len(w.panels) == 2 and ctx.f is None:
+        clb_w, tp_txt, tp_w = two_panel_dihedral_effect(ctx, CLw)
+        kf_txt += "; " + tp_txt
+        w7 = w7 + tp_w
     clb_zw = wing_position_dihedral(ctx)
-    ctx.put("Cl_beta", {"wing": clb_w_deg / DEG, "wing_body": clb_zw, "fin": -fn.k * fn.z_Fs / b},
+    ctx.put("Cl_beta", {"wing": clb_w, "wing_body": clb_zw, "fin": -fn.k * fn.z_Fs / b},
             "wing charts + body position + fin",
             "wing: C_L((Cl_b/C_L)_L K_ML + (Cl_b/C_L)_A) + theta tan L (dCl_b/theta tan L) + "
             "Gamma (Cl_b/Gamma) K_MG (DATCOM 5.1.2.1, figures 5.1.2.1-27 to -30B, Digital "

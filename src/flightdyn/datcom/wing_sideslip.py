@@ -14,9 +14,10 @@ Digital DATCOM, one subroutine per file in arktools/aircraft-datcom; facts, not 
   (2 SSPN) S_ref/(b_ref S_e), and its x-bar/c is the wing-alone C_m/C_N (about the cg)
   divided once more by CBARR in the deck's length unit (DATCOM's x-bar is positive for the
   a.c. aft of the cg; C_m/C_N has the opposite sign);
-* a two-panel planform (TYPE 2 double delta, TYPE 3 cranked) enters with its overall aspect
-  ratio and the sweep of the straight line from the root chord's quarter chord to the tip
-  chord's (:func:`equivalent_sweep`).
+* a two-panel planform (TYPE 2 double delta, TYPE 3 cranked) enters C_Y_beta and C_n_beta
+  with its overall aspect ratio and the sweep whose cosine is the panels' area-weighted
+  mean (:func:`equivalent_sweep`), and C_l_beta (DATCOM 5.1.2.1) panel by panel
+  (:func:`two_panel_dihedral_effect`).
 
 Checked against Digital's print of sample problem 2 (the 55 deg swept, cambered, exposed
 wing of case 1 and the cranked and double-delta wings of cases 2 and 3) and problem 3's
@@ -27,20 +28,23 @@ from __future__ import annotations
 
 import math
 
+from ..estimation import lift
 from ..geometry import LiftingSurface
 from ._context import DEG, DatcomContext
+from .charts import lookup
 from .planform import _dihedral
 
 
 def equivalent_sweep(w: LiftingSurface, frac: float) -> float:
-    """Sweep [rad] of the line from the root chord's point at ``frac`` to the tip chord's:
-    a single panel's own sweep; for a two-panel planform the sweep Digital DATCOM's lateral
-    routines take (DATCOM 5.1.1.1, 5.1.3.1 for non-straight-tapered wings, as in SUBLAT)."""
+    """Sweep [rad] of the chord line at ``frac`` as Digital DATCOM's planform routine WTGEOM
+    gives it for the whole surface: a single panel's own sweep; for two panels the angle
+    whose cosine is the panels' area-weighted mean cosine (DATCOM 5.1.1.1, 5.1.3.1 take it
+    for a non-straight-tapered wing, as SUBLAT does)."""
     if len(w.panels) == 1:
         return w.panels[0].sweep(frac)
-    root, tip = w.panels[0].root_chord, w.panels[-1].tip_chord
-    dx = sum(p.span * math.tan(p.sweep_le) for p in w.panels)
-    return math.atan((dx + frac * (tip - root)) / sum(p.span for p in w.panels))
+    cos = (sum(p.area * math.cos(p.sweep(frac)) for p in w.panels)
+           / sum(p.area for p in w.panels))
+    return math.acos(min(1.0, cos))
 
 
 def wing_alone_lift(ctx: DatcomContext) -> float:
@@ -104,3 +108,55 @@ def wing_yawing_moment(ctx: DatcomContext, CL_w: float) -> tuple[float, str]:
                  f"{S_e:.4g} m^2 and the span, L = {math.degrees(L):.2f} deg, factor "
                  f"{comp:.4f}, x = (C_m/C_N)/CBARR = {x:.4f} as SUBLAT takes it; "
                  "datcom_variant 'digital')")
+
+
+def _panel_chart(A: float, lam: float, L_c2: float, M: float) -> tuple[float, list[str]]:
+    """(C_l_beta/C_L) [per deg] of one panel: figures 5.1.2.1-27 x -28A + -28B at its aspect
+    ratio, taper and half-chord sweep, or -2/(3 A) per rad below A = 1 (as SUBLAT)."""
+    if A < 1.0:
+        return -2.0 / (3.0 * A) * DEG, []
+    kml, w1 = lookup("5.1.2.1-28A", A / math.cos(L_c2), M * math.cos(L_c2))
+    swp, w2 = lookup("5.1.2.1-27", lam, A, abs(math.degrees(L_c2)))
+    swp *= math.copysign(1.0, L_c2) if L_c2 != 0 else 1.0
+    cla_, w3 = lookup("5.1.2.1-28B", lam, A)
+    return swp * kml + cla_, w1 + w2 + w3
+
+
+def two_panel_dihedral_effect(ctx: DatcomContext, CL: float) -> tuple[float, str, list[str]]:
+    """Wing C_l_beta [per rad] of a two-panel planform without a body at the lift ``CL`` on
+    S, DATCOM 5.1.2.1 panel by panel with the panels' lift of DATCOM 4.1.3.4, as Digital
+    DATCOM's SUBLAT, WTGEOM and WTLIFT evaluate it::
+
+        C_l_beta = C_L [a_i (S_i/S) f_i (b_i/b_w) + a_o (S_o'/S) f_o]
+                   / [a_i S_i/S + a_o S_o'/S] (b_w/b)
+
+    the inboard panel (span b_i of the semispan b_w/2, area S_i) with the chart value f_i at
+    its theoretical aspect ratio 4 b_i^2/S_i,th, taper and half-chord sweep, its lift slope
+    a_i (DATCOM 4.1.3.2's Helmbold form) at its own aspect ratio; the outboard panel
+    extended inboard over half the inboard span (area S_o', aspect ratio 4 b_o'^2/S_o',
+    taper c_t/c_o') for f_o and a_o, at the outboard panel's half-chord sweep; f from figures
+    5.1.2.1-27, -28A and -28B (-2/(3 A) below A = 1). Returns (value, source, warnings)."""
+    w, S, M, aero = ctx.w, ctx.S, ctx.M, ctx.aero
+    pi_, po = w.panels[0], w.panels[1]
+    b_i, b_o = pi_.span, po.span
+    S_i = 2.0 * pi_.area                                  # both halves
+    A_i = 4.0 * b_i ** 2 / S_i
+    L_i, L_o = pi_.sweep(0.5), po.sweep(0.5)
+    a_i = lift.lift_curve_slope(A_i, L_i, M, aero.section_lift_slope)
+    b_e = 0.5 * b_i + b_o                                 # outboard panel extended inboard
+    c_e = po.tip_chord + b_e * (po.root_chord - po.tip_chord) / b_o
+    S_e = (c_e + po.tip_chord) * b_e
+    A_e = 4.0 * b_e ** 2 / S_e
+    a_o = lift.lift_curve_slope(A_e, L_o, M, aero.section_lift_slope)
+    f_i, wi = _panel_chart(A_i, pi_.tip_chord / pi_.root_chord, L_i, M)
+    f_o, wo = _panel_chart(A_e, po.tip_chord / c_e, L_o, M)
+    span = b_i + b_o
+    num = a_i * S_i / S * f_i * b_i / span + a_o * S_e / S * f_o
+    den = a_i * S_i / S + a_o * S_e / S
+    val = CL * num / den * w.span / ctx.b / DEG
+    return val, ("wing DATCOM 5.1.2.1 panel by panel with the panels' lift of DATCOM "
+                 "4.1.3.4, as Digital DATCOM SUBLAT/WTGEOM/WTLIFT: inboard A = "
+                 f"{A_i:.3f}, C_l_beta/C_L = {f_i:.5f} per deg, lift slope {a_i:.3f}; "
+                 f"outboard panel extended inboard over half the inboard span: A = {A_e:.3f}, "
+                 f"C_l_beta/C_L = {f_o:.5f} per deg, lift slope {a_o:.3f}; "
+                 "datcom_variant 'digital'"), wi + wo

@@ -106,7 +106,10 @@ class AeroInputs:
         differ: ``"course"`` (default for geometry files) or ``"digital"`` (the default for
         Digital DATCOM decks, :mod:`flightdyn.datcom.from_deck`). Today: the fin's yaw-rate
         terms C_n_r, C_l_r, C_Y_r with the sidewash factor (1 + d sigma/d beta) eta_v
-        (DATCOM 7.4.3.1-3) or without it (course eq. 7.15, 7.25, 7.35).
+        (DATCOM 7.4.3.1-3) or without it (course eq. 7.15, 7.25, 7.35); the fin's roll-rate
+        terms C_Y_p, C_n_p (DATCOM 7.4.2.1, 7.4.2.3 or course eq. 7.15, 7.35); the wing's
+        C_Y_beta, C_n_beta and a two-panel wing's C_l_beta as Digital's SUBLAT evaluates
+        them (:mod:`flightdyn.datcom.wing_sideslip`) or the low-speed forms.
     flap_chord_ratio : float, optional
         DATCOM method: a plain trailing-edge wing flap (chord ratio) for C_L_df ...
     flap_span : (float, float), optional
