@@ -224,6 +224,21 @@ def test_fin_roll_rate_terms_by_variant():
     assert "course eq. 7.15" in c0.derivatives["CY_p"].source
 
 
+def test_fin_and_tail_roll_damping_by_variant():
+    # decks: DATCOM 7.4.2.2 as Digital applies it, the fin 2 (C_Y_beta)_V z (z - z_p)/b^2
+    # (0 at alpha = 0) and the tailplane 0.5 (C_l_p)_H (S_H/S)(b_H/b)^2; the tail's part of
+    # Digital's print is sample problem 3's total less its wing-body's (ex5): -0.005249 +
+    # 0.005144 at alpha 0, -0.005221 + 0.005158 at alpha 2 deg (per deg)
+    for CL, want in ((0.0, -0.005249 + 0.005144), (0.134, -0.005221 + 0.005158)):
+        dig, _ = estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=CL)
+        c = dig.derivatives["Cl_p"].components
+        assert (c["fin"] + c["horizontal_tail"]) * math.pi / 180 == pytest.approx(want, rel=0.1)
+    crs, _ = estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=0.0,
+                                datcom_variant="course")
+    c = crs.derivatives["Cl_p"].components
+    assert "horizontal_tail" not in c and c["fin"] < 0.0     # course eq. 7.25
+
+
 def test_wing_sideslip_terms_by_variant():
     # decks: DATCOM 5.1.1.1 and 5.1.3.1 as Digital DATCOM's SUBLAT evaluates them; a
     # two-panel wing takes the sweep whose cosine is the panels' area-weighted mean cosine

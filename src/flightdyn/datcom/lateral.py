@@ -20,13 +20,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from ..estimation import lift
 from ._context import DEG, DatcomContext, _reynolds_per_length
 from .body import body_directional, body_side_force, body_sweep_factor, wing_position_dihedral
 from .charts import lookup
 from .planform import _dihedral, _twist, suction_oswald, twist_drag_factors
+from .tail_roll import fin_roll_rate, fin_tail_roll_damping, roll_damping_chart
 from .wing_sideslip import (two_panel_dihedral_effect, wing_alone_lift, wing_side_force,
                             wing_yawing_moment)
 
@@ -170,23 +169,14 @@ def roll_damping(ctx: DatcomContext) -> RollDamping:
     Wing: beta C_l_p/kappa from DATCOM figures 7.1.2.2-20A..D (Digital DATCOM SUBRYW,
     interpolated in taper) at beta A/kappa and Lambda_beta, times kappa/beta (course eq.
     7.51) and the dihedral factor (eq. 7.52); drag-due-to-lift term (Cl_p)_CDL/C_L^2 C_L^2 -
-    C_D0/8 (figure 7.1.2.2-24); fin -2 C_L_alpha,F (S_F/S)(z_F/b)^2 (course eq. 7.25)."""
+    C_D0/8 (figure 7.1.2.2-24); fin and horizontal tail by
+    :func:`~flightdyn.datcom.tail_roll.fin_tail_roll_damping` (DATCOM 7.4.2.2 or course eq.
+    7.25)."""
     w, aero, S, b, M, A, lam = ctx.w, ctx.aero, ctx.S, ctx.b, ctx.M, ctx.A, ctx.lam
     L_c4, fn, CL = ctx.L_c4, ctx.fin, ctx.trim.CL
     kap = aero.section_lift_slope / lift.TWO_PI
     beta_m = math.sqrt(1.0 - M * M)
-    # elliptic lifting line (derived from the monoplane equation for the antisymmetric
-    # mode): Cl_p = -(a0/8) / (1 + 2 a0/(pi A)); compressible by Prandtl-Glauert scaling
-    # beta Cl_p/kappa = f(beta A/kappa) as in course eq. 7.51
-    Ab = beta_m * A / kap
-    sweep_beta = math.degrees(math.atan(math.tan(L_c4) / beta_m))
-    tapers = (0.0, 0.25, 0.5, 1.0)
-    vals, pw = [], []
-    for fig in ("7.1.2.2-20A", "7.1.2.2-20B", "7.1.2.2-20C", "7.1.2.2-20D"):
-        v_, w_ = lookup(fig, Ab, sweep_beta)
-        vals.append(v_)
-        pw += w_
-    chart_v = float(np.interp(min(max(lam, 0.0), 1.0), tapers, vals))
+    chart_v, Ab, sweep_beta, pw = roll_damping_chart(A, lam, L_c4, M, kap)
     scale = (w.area / S) * (w.span / b) ** 2   # chart on the wing's own area and span
     clp0 = chart_v * kap / beta_m * scale
     zr = ctx.Z_w / (w.span / 2.0)
@@ -195,13 +185,17 @@ def roll_damping(ctx: DatcomContext) -> RollDamping:
     cdl, w10 = lookup("7.1.2.2-24", abs(math.degrees(L_c4)), A)
     CD0_w = ctx.trim.CD0 if ctx.CD0_wing is None else ctx.CD0_wing   # the wing's own share
     clp_drag = (cdl * CL * CL - 0.125 * CD0_w) * scale
-    ctx.put("Cl_p", {"wing": clp0 * fac + clp_drag, "fin": -2.0 * fn.kr * (fn.z_Fs / b) ** 2},
-            "wing chart + drag term + fin",
+    tr = fin_tail_roll_damping(ctx)
+    comps = {"wing": clp0 * fac + clp_drag, "fin": tr.fin}
+    if tr.tail:
+        comps["horizontal_tail"] = tr.tail
+    ctx.put("Cl_p", comps, "wing chart + drag term + fin" + (" + horizontal tail" if tr.tail
+                                                               else ""),
             f"wing: (beta Cl_p/kappa) = {chart_v:.4f} at beta A/kappa = {Ab:.2f}, Lambda_beta = "
             f"{sweep_beta:.1f} deg (DATCOM figures 7.1.2.2-20A..D, Digital DATCOM SUBRYW, "
             "interpolated in taper), times kappa/beta (course eq. 7.51) and the dihedral factor "
             "(eq. 7.52); drag-due-to-lift term (Cl_p)_CDL/C_L^2 C_L^2 - C_D0/8 (figure "
-            "7.1.2.2-24); fin -2 C_L_alpha,F (S_F/S) (z_F/b)^2 (course eq. 7.25)", pw + w10)
+            "7.1.2.2-24); " + tr.src, pw + w10 + tr.warnings)
     return RollDamping(kap, beta_m, chart_v, scale, zr, CD0_w)
 
 
@@ -313,7 +307,7 @@ def roll_rate_yawing_moment(ctx: DatcomContext, rd: RollDamping, kf: RateFactor)
     Wing (K - 1) C_l_p,W tan(alpha - alpha_0) + (b_w/b)^2 (S_w/S) [K (c_np/C_L)_M C_L,w +
     (Delta C_n_p/theta) theta] as Digital DATCOM SUBRYW assembles it, (c_np/C_L)_M by course
     eq. 7.57-7.59, the twist term from figure 7.1.2.3-12; stability axes; fin by
-    :func:`_fin_roll_rate` (DATCOM 7.4.2.3 or course eq. 7.35)."""
+    :func:`~flightdyn.datcom.tail_roll.fin_roll_rate` (DATCOM 7.4.2.3 or course eq. 7.35)."""
     g, w, b, M, A, lam = ctx.geometry, ctx.w, ctx.b, ctx.M, ctx.A, ctx.lam
     L_c4, cosl, fn = ctx.L_c4, ctx.cosl, ctx.fin
     theta_w = math.degrees(_twist(w))                        # deg, negative for washout
@@ -329,7 +323,7 @@ def roll_rate_yawing_moment(ctx: DatcomContext, rd: RollDamping, kf: RateFactor)
     dcnp_t, wt1 = lookup("7.1.2.3-12", lam, A)
     cnp_w = ((kf.K_np - 1.0) * clp_w * math.tan(kf.x_w)
              + rd.scale * (kf.K_np * cnpM * kf.CL_own + dcnp_t * theta_w))
-    fr = _fin_roll_rate(ctx)
+    fr = fin_roll_rate(ctx)
     ctx.put("Cn_p", {"wing": cnp_w, "fin": fr.Cn_p}, "wing DATCOM 7.1.2.3 + fin",
             "wing (K - 1) C_l_p,W tan(alpha - alpha_0) + (b_w/b)^2 (S_w/S) [K (c_np/C_L)_M C_L,w "
             "+ (Delta C_n_p/theta) theta] (DATCOM 7.1.2.3 as Digital DATCOM SUBRYW assembles it; "
@@ -346,7 +340,7 @@ def roll_rate_side_force(ctx: DatcomContext, rd: RollDamping, kf: RateFactor) ->
     Wing (b_w/b)(S_w/S) [3 sin Gamma (1 - 4 z/b sin Gamma) (C_l_p)_{Gamma=0} + K
     (C_Y_p/C_L)_M C_L,w] as Digital DATCOM SUBRYW assembles it, (C_Y_p/C_L) at C_L = 0, M = 0
     from figures 7.1.2.1-9A..C with DATCOM's compressibility factor; fin by
-    :func:`_fin_roll_rate` (DATCOM 7.4.2.1 or course eq. 7.15)."""
+    :func:`~flightdyn.datcom.tail_roll.fin_roll_rate` (DATCOM 7.4.2.1 or course eq. 7.15)."""
     w, S, b, M, A, lam = ctx.w, ctx.S, ctx.b, ctx.M, ctx.A, ctx.lam
     L_c4, cosl, fn = ctx.L_c4, ctx.cosl, ctx.fin
     gam_w = _dihedral(w)
@@ -366,7 +360,7 @@ def roll_rate_side_force(ctx: DatcomContext, rd: RollDamping, kf: RateFactor) ->
                * cyp_cl0)
     cyp_g = 3.0 * math.sin(gam_w) * (1.0 - 2.0 * rd.zr * math.sin(gam_w)) * clp_g0
     cyp_w = (w.area / S) * (w.span / b) * (cyp_g + kf.K_np * cyp_clM * kf.CL_own)
-    fr = _fin_roll_rate(ctx)
+    fr = fin_roll_rate(ctx)
     ctx.put("CY_p", {"wing": cyp_w, "fin": fr.CY_p}, "wing DATCOM 7.1.2.1 + fin",
             "wing (b_w/b)(S_w/S) [3 sin Gamma (1 - 4 z/b sin Gamma) (C_l_p)_{Gamma=0} + K "
             "(C_Y_p/C_L)_M C_L,w] (DATCOM 7.1.2.1 as Digital DATCOM SUBRYW assembles it; "
@@ -469,47 +463,3 @@ def _fin_yaw_rate_lift(ctx: DatcomContext) -> tuple[float, str]:
                       "datcom_variant 'digital')")
     return fn.kr, "C_L_alpha,F (S_F/S) (no sidewash factor, datcom_variant 'course')"
 
-
-@dataclass(frozen=True)
-class _FinRollRate:
-    """The fin's roll-rate terms and their sources (:func:`_fin_roll_rate`)."""
-
-    CY_p: float
-    Cn_p: float
-    CY_p_src: str
-    Cn_p_src: str
-
-
-def _fin_roll_rate(ctx: DatcomContext) -> _FinRollRate:
-    """The fin's C_Y_p and C_n_p [per rad of p b/2V, stability axes].
-
-    ``aero.datcom_variant = "digital"`` (decks): DATCOM 7.4.2.1 and 7.4.2.3 as Digital
-    DATCOM CLRDER/SUBRYW apply them, with the fin's own side-force derivative (C_Y_beta)_V
-    = -k_v C_L_alpha,F (1 + d sigma/d beta) eta_v S_F/S (DATCOM 5.3.1.1, figure
-    5.3.1.1-22A..D),
-
-        (C_Y_p)_V = 2 (C_Y_beta)_V (z cos alpha - l sin alpha - z_p)/b,
-        (C_n_p)_V = -(2/b^2) (l cos alpha + z sin alpha)(z cos alpha - l sin alpha - z_p)
-                    (C_Y_beta)_V,
-
-    l, z the fin's MAC quarter chord aft of and above the cg in body axes and z_p = z (as
-    Digital evaluates it: both terms from its one fin height), so both vanish at alpha = 0.
-    ``"course"`` (geometry files): course eq. 7.15 and 7.35, 2 C_L_alpha,F (S_F/S) z_F/b and
-    -2 C_L_alpha,F (S_F/S) l_F z_F/b^2 with the stability-axis arms (d sigma/d p neglected).
-    """
-    fn, b = ctx.fin, ctx.b
-    if ctx.aero.datcom_variant == "digital":
-        dz = fn.z_Fs - fn.z_F                      # z cos(alpha) - l sin(alpha) - z_p
-        return _FinRollRate(
-            -2.0 * fn.k * dz / b, 2.0 * fn.k * fn.l_Fs * dz / b ** 2,
-            "2 (C_Y_beta)_V (z cos alpha - l sin alpha - z_p)/b (DATCOM 7.4.2.1 as Digital "
-            f"DATCOM applies it, z_p = z; z cos alpha - l sin alpha - z_p = {dz:.4g} m; "
-            "datcom_variant 'digital')",
-            "-2 (C_Y_beta)_V (l cos alpha + z sin alpha)(z cos alpha - l sin alpha - z_p)/b^2 "
-            f"(DATCOM 7.4.2.3 as Digital DATCOM applies it, z_p = z; {dz:.4g} m; "
-            "datcom_variant 'digital')")
-    return _FinRollRate(
-        2.0 * fn.kr * fn.z_Fs / b, -2.0 * fn.kr * fn.l_Fs * fn.z_Fs / b ** 2,
-        "2 C_L_alpha,F (S_F/S) z_F/b (course eq. 7.15; d sigma/d p neglected; "
-        "datcom_variant 'course')",
-        "-2 C_L_alpha,F (S_F/S) l_F z_F / b^2 (course eq. 7.35; datcom_variant 'course')")
