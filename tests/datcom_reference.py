@@ -30,12 +30,8 @@ _TWO_PANEL = ("two-panel planform (cranked TYPE 3, double delta TYPE 2): Digital
               "printed C_L_alpha of these low-aspect-ratio wings (A = 1.6) is the slope of its "
               "non-linear lift curve (DATCOM 4.1.3.3, 4.1.3.4; WTLIFT's low-aspect-ratio "
               "branch), above the Helmbold form of the whole wing (4.1.3.2) and of its two "
-              "panels (4.1.3.4), and its a.c. is found for the two panels (4.1.4.3); "
-              "flightdyn takes one equivalent trapezoid (issue 16 item 6)")
-_TWO_PANEL_CNB = ("wing C_n_beta of a two-panel planform (DATCOM 5.1.3.1 as SUBLAT): its x = "
-                  "(C_m/C_N)/CBARR carries the wing's a.c., which Digital finds for the two "
-                  "panels (DATCOM 4.1.4.3: its printed dC_m/dC_L -0.402, flightdyn's -0.257 "
-                  "with the equivalent trapezoid's MAC quarter chord); 10-12 % low")
+              "panels (4.1.3.4), with the moment of that curve; flightdyn takes one "
+              "equivalent trapezoid (issue 16 item 6)")
 _NONLINEAR_LIFT = ("Digital prints the local slope of its non-linear C_L(alpha) and C_m(alpha) "
                    "(DATCOM 4.1.3.3, 4.1.4.3 with the section's camber and CLMAX); flightdyn's "
                    "lift and moment are linear in alpha")
@@ -65,8 +61,6 @@ _CNP_WING = ("wing C_n_p (DATCOM 7.1.2.3) at C_L 0.125: 9 % above Digital's; the
 
 KNOWN: tuple[tuple, ...] = (
     (r"ex2", {2, 3}, {0.6}, {"CL_alpha", "Cm_alpha"}, None, _TWO_PANEL),
-    (r"ex2", {2}, {0.6}, {"Cn_beta"}, {2.0, 4.0}, _TWO_PANEL_CNB),
-    (r"ex2", {3}, {0.6}, {"Cn_beta"}, None, _TWO_PANEL_CNB),
     (r"ex2", {1}, {0.6}, {"CL_alpha", "Cm_alpha"}, {2.0, 4.0}, _NONLINEAR_LIFT),
     (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"Cm_alpha"}, {2.0, 4.0}, _CMA_ALPHA),
     (r"ex5|ex6", {1}, {0.6}, {"Cm_alpha"}, None, _CMA_WB),

@@ -28,11 +28,13 @@ from __future__ import annotations
 
 import math
 
+from dataclasses import dataclass
+
 from ..estimation import lift
-from ..geometry import LiftingSurface
+from ..geometry import LiftingSurface, Panel
 from ._context import DEG, DatcomContext
 from .charts import lookup
-from .planform import _dihedral
+from .planform import _dihedral, wing_aerodynamic_centre
 
 
 def equivalent_sweep(w: LiftingSurface, frac: float) -> float:
@@ -91,7 +93,11 @@ def wing_yawing_moment(ctx: DatcomContext, CL_w: float) -> tuple[float, str]:
     w, g = ctx.w, ctx.geometry
     A, L, cosl, B = _factors(ctx)
     ref_c = g.reference_geometry().c
-    cm_cn = (ctx.wing_cm0 / CL_w if CL_w else 0.0) + (ctx.x_cg - w.x_ac) / ref_c
+    x_ac, ac_how = w.x_ac, "the MAC quarter chord"
+    if len(w.panels) == 2:
+        x_ac, _ = two_panel_ac(ctx)
+        ac_how = "the two panels' a.c. (DATCOM 4.1.4.3 as CMALPH)"
+    cm_cn = (ctx.wing_cm0 / CL_w if CL_w else 0.0) + (ctx.x_cg - x_ac) / ref_c
     x = cm_cn / (ctx.deck_chord or 1.0)
     tl, sl = abs(math.tan(L)), abs(math.sin(L))
     form = (1.0 / (4.0 * math.pi * A) - tl / (math.pi * A * (A + 4.0 * cosl))
@@ -106,7 +112,7 @@ def wing_yawing_moment(ctx: DatcomContext, CL_w: float) -> tuple[float, str]:
                  "cos L) + 6 x sin L/A)] with DATCOM's compressibility factors (DATCOM 5.1.3.1 "
                  f"as Digital DATCOM SUBLAT: C_L = {CL_w:.4g} on S, on the exposed area "
                  f"{S_e:.4g} m^2 and the span, L = {math.degrees(L):.2f} deg, factor "
-                 f"{comp:.4f}, x = (C_m/C_N)/CBARR = {x:.4f} as SUBLAT takes it; "
+                 f"{comp:.4f}, x = (C_m/C_N)/CBARR = {x:.4f} as SUBLAT takes it, a.c. at {ac_how}; "
                  "datcom_variant 'digital')")
 
 
@@ -120,6 +126,58 @@ def _panel_chart(A: float, lam: float, L_c2: float, M: float) -> tuple[float, li
     swp *= math.copysign(1.0, L_c2) if L_c2 != 0 else 1.0
     cla_, w3 = lookup("5.1.2.1-28B", lam, A)
     return swp * kml + cla_, w1 + w2 + w3
+
+
+@dataclass(frozen=True)
+class TwoPanels:
+    """Digital DATCOM's panels of a two-panel wing (WTGEOM, WTLIFT; DATCOM 4.1.3.4): the
+    inboard panel and the outboard panel extended inboard over half the inboard span, as
+    surfaces, their areas S_i, S_e (both halves), aspect ratios 4 b^2/S and lift slopes
+    a_i, a_o [per rad, on their own areas] by DATCOM 4.1.3.2's Helmbold form at each
+    panel's half-chord sweep."""
+
+    inboard: LiftingSurface
+    outboard: LiftingSurface
+    S_i: float
+    A_i: float
+    a_i: float
+    S_e: float
+    A_e: float
+    a_o: float
+
+
+def two_panels(ctx: DatcomContext) -> TwoPanels:
+    """The two panels of the (two-panel) wing, :class:`TwoPanels`."""
+    w, M, cla = ctx.w, ctx.M, ctx.aero.section_lift_slope
+    pi_, po = w.panels[0], w.panels[1]
+    b_i, b_o = pi_.span, po.span
+    S_i = 2.0 * pi_.area                                  # both halves
+    A_i = 4.0 * b_i ** 2 / S_i
+    a_i = lift.lift_curve_slope(A_i, pi_.sweep(0.5), M, cla)
+    b_e = 0.5 * b_i + b_o                                 # outboard panel extended inboard
+    c_e = po.tip_chord + b_e * (po.root_chord - po.tip_chord) / b_o
+    S_e = (c_e + po.tip_chord) * b_e
+    A_e = 4.0 * b_e ** 2 / S_e
+    a_o = lift.lift_curve_slope(A_e, po.sweep(0.5), M, cla)
+    x_e = (w.x_apex + b_i * math.tan(pi_.sweep_le) - 0.5 * b_i * math.tan(po.sweep_le))
+    inner = LiftingSurface((Panel(b_i, pi_.root_chord, pi_.tip_chord, pi_.sweep_le),),
+                           w.x_apex, w.z_apex, w.incidence, False, True, "wing")
+    outer = LiftingSurface((Panel(b_e, c_e, po.tip_chord, po.sweep_le),), x_e, w.z_apex,
+                           w.incidence, False, True, "wing")
+    return TwoPanels(inner, outer, S_i, A_i, a_i, S_e, A_e, a_o)
+
+
+def two_panel_ac(ctx: DatcomContext) -> tuple[float, list[str]]:
+    """The aerodynamic centre [station, m] of a two-panel wing, DATCOM 4.1.4.3 as Digital
+    DATCOM's CMALPH evaluates it: each panel's a.c. from figures 4.1.4.2-26A/B
+    (:func:`~flightdyn.datcom.planform.wing_aerodynamic_centre`) weighted by its lift,
+    x_ac = (a_i S_i x_i + a_o S_e x_o)/(a_i S_i + a_o S_e), with the panels of
+    :func:`two_panels`. Returns (x_ac, warnings)."""
+    tp = two_panels(ctx)
+    x_i, _, wi = wing_aerodynamic_centre(tp.inboard, ctx.M, "inboard panel")
+    x_o, _, wo = wing_aerodynamic_centre(tp.outboard, ctx.M, "outboard panel")
+    li, lo = tp.a_i * tp.S_i, tp.a_o * tp.S_e
+    return (li * x_i + lo * x_o) / (li + lo), wi + wo
 
 
 def two_panel_dihedral_effect(ctx: DatcomContext, CL: float) -> tuple[float, str, list[str]]:
@@ -136,18 +194,12 @@ def two_panel_dihedral_effect(ctx: DatcomContext, CL: float) -> tuple[float, str
     extended inboard over half the inboard span (area S_o', aspect ratio 4 b_o'^2/S_o',
     taper c_t/c_o') for f_o and a_o, at the outboard panel's half-chord sweep; f from figures
     5.1.2.1-27, -28A and -28B (-2/(3 A) below A = 1). Returns (value, source, warnings)."""
-    w, S, M, aero = ctx.w, ctx.S, ctx.M, ctx.aero
+    w, S, M = ctx.w, ctx.S, ctx.M
+    tp = two_panels(ctx)
     pi_, po = w.panels[0], w.panels[1]
-    b_i, b_o = pi_.span, po.span
-    S_i = 2.0 * pi_.area                                  # both halves
-    A_i = 4.0 * b_i ** 2 / S_i
+    b_i, b_o, S_i, A_i, a_i = pi_.span, po.span, tp.S_i, tp.A_i, tp.a_i
+    S_e, A_e, a_o, c_e = tp.S_e, tp.A_e, tp.a_o, tp.outboard.panels[0].root_chord
     L_i, L_o = pi_.sweep(0.5), po.sweep(0.5)
-    a_i = lift.lift_curve_slope(A_i, L_i, M, aero.section_lift_slope)
-    b_e = 0.5 * b_i + b_o                                 # outboard panel extended inboard
-    c_e = po.tip_chord + b_e * (po.root_chord - po.tip_chord) / b_o
-    S_e = (c_e + po.tip_chord) * b_e
-    A_e = 4.0 * b_e ** 2 / S_e
-    a_o = lift.lift_curve_slope(A_e, L_o, M, aero.section_lift_slope)
     f_i, wi = _panel_chart(A_i, pi_.tip_chord / pi_.root_chord, L_i, M)
     f_o, wo = _panel_chart(A_e, po.tip_chord / c_e, L_o, M)
     span = b_i + b_o
