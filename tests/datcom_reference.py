@@ -26,16 +26,15 @@ BEGIN, END = "<!-- agreement-table:begin -->", "<!-- agreement-table:end -->"
 # A point matched here is a strict xfail: it must miss the 10 % (if it agrees, the entry is
 # wrong and the test says so). The reasons name the DATCOM section and the difference; they
 # are explained at length in docs/datcom.md ("Remaining differences").
-_TWO_PANEL = ("two-panel planform (cranked TYPE 3, double delta TYPE 2): Digital DATCOM "
-              "evaluates DATCOM 4.1.3.4 / 4.1.4.3 for the two panels; flightdyn takes one "
+_TWO_PANEL = ("two-panel planform (cranked TYPE 3, double delta TYPE 2): Digital DATCOM's "
+              "printed C_L_alpha of these low-aspect-ratio wings (A = 1.6) is the slope of its "
+              "non-linear lift curve (DATCOM 4.1.3.3, 4.1.3.4; WTLIFT's low-aspect-ratio "
+              "branch), above the Helmbold form of the whole wing (4.1.3.2) and of its two "
+              "panels (4.1.3.4), with the moment of that curve; flightdyn takes one "
               "equivalent trapezoid (issue 16 item 6)")
 _NONLINEAR_LIFT = ("Digital prints the local slope of its non-linear C_L(alpha) and C_m(alpha) "
                    "(DATCOM 4.1.3.3, 4.1.4.3 with the section's camber and CLMAX); flightdyn's "
                    "lift and moment are linear in alpha")
-_WING_SIDESLIP = ("wing-alone sideslip derivatives of a 55 deg swept, cambered, exposed wing "
-                  "(DATCOM 5.1.1.1, 5.2.1.1, 5.1.2.1): Digital's C_Y_beta, C_n_beta carry "
-                  "the lift of its non-linear C_L(alpha) and its C_l_beta the camber and "
-                  "twist terms; not traced further")
 _CMA_ALPHA = ("C_m_alpha constant in alpha where Digital's varies: its CMA is the local slope "
               "of C_m(alpha) with the non-linear wing-body lift and the downwash varying with "
               "alpha (DATCOM 4.3.2.1, 4.4.1; issue 16 item 6)")
@@ -43,9 +42,10 @@ _CMA_WB = ("wing-body C_m_alpha varying with alpha (DATCOM 4.1.4.3, 4.2.2.1): Di
            "wing-alone CMA (its centre of pressure of figures 4.1.4.3-21A to -24B) and "
            "body-alone CMA (viscous crossflow) change with alpha, flightdyn's are constant; "
            "at alpha 0 they agree within 4 %")
-_FIN_P = ("the fin's roll-rate terms (DATCOM 7.4.2.1, 7.4.2.3): Digital takes the fin arm as "
-          "z cos(alpha) - l sin(alpha) - z_p with the fin's lift at its theoretical panel and "
-          "the wing-body sidewash, flightdyn the course's eq. 7.15, 7.35 (issue 16 item 6)")
+_ALPHA0_P = ("Digital's printed alpha = 0 row of C_Y_p and C_n_p is its value at the schedule's "
+             "previous angle, -2 deg (flightdyn's DATCOM 7.1.2.1, 7.1.2.3 and 7.4.2.1, 7.4.2.3 "
+             "at -2 deg give it within 2 %; at alpha = 0 both the fin term and the wing's K "
+             "C_L,w term are 0); not traced in its source")
 _EXPR = ("$EXPR01 experimental wing-body lift CLWB(alpha): Digital DATCOM substitutes it "
          "for its estimated wing-body lift in the lateral terms (DATCOM's experimental-data "
          "option); flightdyn uses the slopes CLAWB, CMAWB only")
@@ -57,16 +57,17 @@ _CNP_WING = ("wing C_n_p (DATCOM 7.1.2.3) at C_L 0.125: 9 % above Digital's; the
              "drag-due-to-lift term, not traced")
 
 KNOWN: tuple[tuple, ...] = (
-    (r"ex2", {2, 3}, {0.6}, {"CL_alpha", "Cm_alpha", "CY_beta", "Cn_beta"}, None, _TWO_PANEL),
+    (r"ex2", {2, 3}, {0.6}, {"CL_alpha", "Cm_alpha"}, None, _TWO_PANEL),
     (r"ex2", {1}, {0.6}, {"CL_alpha", "Cm_alpha"}, {2.0, 4.0}, _NONLINEAR_LIFT),
-    (r"ex2", {1}, {0.6}, {"CY_beta", "Cn_beta", "Cl_beta"}, None, _WING_SIDESLIP),
     (r"ex3_damp|ex8_damp", {1}, {0.6}, {"Cm_alpha"}, {2.0, 4.0}, _CMA_ALPHA),
     (r"ex7_damp", {1}, {0.6}, {"Cm_alpha"}, {4.0}, _CMA_ALPHA),
     (r"ex5|ex6", {1}, {0.6}, {"Cm_alpha"}, {2.0, 4.0}, _CMA_WB),
-    (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, None, _FIN_P),
+    (r"ex3_damp|ex8_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, {0.0}, _ALPHA0_P),
+    (r"ex7_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, None, _EXPR + " (C_L of $EXPR01 CLWB: "
+     "flightdyn runs at the printed C_L, so at a larger alpha; Digital's C_Y_p and C_n_p "
+     "are ex8's, its estimate at the schedule's alpha)"),
     (r"ex7_damp", {1}, {0.6}, {"Cl_r"}, None, _EXPR + " (C_L of $EXPR01 CLWB)"),
     (r"ex7_damp", {1}, {0.6}, {"Cl_beta"}, {0.0, 2.0}, _EXPR + " (C_L of $EXPR01 CLWB)"),
-    (r"ex7_damp", {1}, {0.6}, {"Cn_beta"}, {4.0}, _EXPR + " (C_L of $EXPR01 CLWB)"),
     (r"ex3_damp", {1}, {0.8}, {"Cm_alpha", "CL_q", "Cm_q", "CL_alphadot", "Cm_alphadot",
                                "CY_p", "Cn_p", "Cn_r", "Cl_r"}, None, _TRANSONIC),
     (r"ex5", {1}, {0.6}, {"Cn_p"}, {2.0}, _CNP_WING),

@@ -206,6 +206,67 @@ def test_fin_yaw_rate_terms_by_variant():
         estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=0.1, datcom_variant="x")
 
 
+def test_fin_roll_rate_terms_by_variant():
+    # decks: DATCOM 7.4.2.1, 7.4.2.3 as Digital DATCOM applies them, the arm
+    # z cos(alpha) - l sin(alpha) - z_p with z_p = z; the fin's part of Digital's print is
+    # sample problem 3's total less its wing-body's (ex5) at alpha 2 deg: C_Y_p 0.0008286 -
+    # 0.0004277, C_n_p -0.0001783 + 0.00001763 per deg
+    dig, _ = estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=0.134)
+    fin = {n: dig.derivatives[n].components["fin"] * math.pi / 180 for n in ("CY_p", "Cn_p")}
+    assert fin["CY_p"] == pytest.approx(0.0008286 - 0.0004277, rel=0.02)
+    assert fin["Cn_p"] == pytest.approx(-0.0001783 + 0.00001763, rel=0.03)
+    assert "DATCOM 7.4.2.1" in dig.derivatives["CY_p"].source
+    # at alpha = 0 the arm vanishes; the course's eq. 7.15 and 7.35 keep 2 C_L_alpha,F z_F/b
+    d0, _ = estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=0.0)
+    c0, _ = estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=0.0,
+                               datcom_variant="course")
+    assert d0.derivatives["CY_p"].components["fin"] == pytest.approx(0.0, abs=1e-12)
+    assert d0.derivatives["Cn_p"].components["fin"] == pytest.approx(0.0, abs=1e-12)
+    assert c0.derivatives["CY_p"].components["fin"] > 0.0
+    assert c0.derivatives["Cn_p"].components["fin"] < 0.0
+    assert "course eq. 7.15" in c0.derivatives["CY_p"].source
+
+
+def test_fin_and_tail_roll_damping_by_variant():
+    # decks: DATCOM 7.4.2.2 as Digital applies it, the fin 2 (C_Y_beta)_V z (z - z_p)/b^2
+    # (0 at alpha = 0) and the tailplane 0.5 (C_l_p)_H (S_H/S)(b_H/b)^2; the tail's part of
+    # Digital's print is sample problem 3's total less its wing-body's (ex5): -0.005249 +
+    # 0.005144 at alpha 0, -0.005221 + 0.005158 at alpha 2 deg (per deg)
+    for CL, want in ((0.0, -0.005249 + 0.005144), (0.134, -0.005221 + 0.005158)):
+        dig, _ = estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=CL)
+        c = dig.derivatives["Cl_p"].components
+        assert (c["fin"] + c["horizontal_tail"]) * math.pi / 180 == pytest.approx(want, rel=0.1)
+    crs, _ = estimate_deck_file(DIGITAL / "ex3_damp.inp", case=1, CL=0.0,
+                                datcom_variant="course")
+    c = crs.derivatives["Cl_p"].components
+    assert "horizontal_tail" not in c and c["fin"] < 0.0     # course eq. 7.25
+
+
+def test_wing_sideslip_terms_by_variant():
+    # decks: DATCOM 5.1.1.1 and 5.1.3.1 as Digital DATCOM's SUBLAT evaluates them; a
+    # two-panel wing takes the sweep whose cosine is the panels' area-weighted mean cosine
+    # (Digital's WTGEOM): ex2 case 3's wing, LE 75.1 deg over 0.48 ft (chords 4.01, 2.24 ft)
+    # and 55 deg over 1.11 ft (2.24, 0.64 ft)
+    from flightdyn.datcom.wing_sideslip import equivalent_sweep
+    inp = deck_to_case(parse_deck((DIGITAL / "ex2.inp").read_text()).cases[2], "ex2")
+
+    def c4(span, cr, ct, le):      # quarter-chord sweep of a trapezoid from its LE sweep
+        return math.atan(math.tan(math.radians(le)) - 0.25 * (cr - ct) / span)
+    s_i, s_o = 0.48 * (4.01 + 2.24) / 2, 1.11 * (2.24 + 0.64) / 2
+    cos = (s_i * math.cos(c4(0.48, 4.01, 2.24, 75.1))
+           + s_o * math.cos(c4(1.11, 2.24, 0.64, 55.0))) / (s_i + s_o)
+    assert equivalent_sweep(inp.geometry.wing, 0.25) == pytest.approx(math.acos(cos), rel=1e-9)
+    dig, _ = estimate_deck_file(DIGITAL / "ex2.inp", case=1, CL=0.135)
+    crs, _ = estimate_deck_file(DIGITAL / "ex2.inp", case=1, CL=0.135,
+                                datcom_variant="course")
+    assert "SUBLAT" in dig.derivatives["CY_beta"].source
+    assert "SUBLAT" not in crs.derivatives["CY_beta"].source
+    # the course's form on the wing's own area: (S/S_w) times the reference-area form,
+    # without the compressibility factor
+    ratio = crs.derivatives["CY_beta"].value / dig.derivatives["CY_beta"].value
+    assert ratio > 1.3
+
+
 def test_a_body_alone_deck_runs():
     # sample problem 1 (body alone; NALPHA = 11): the body's DATCOM 4.2.1.1, 4.2.2.1, 5.2.1.1
     # and 5.2.3.1 terms: lift, a destabilising moment (Munk), side force -C_L_alpha,B and an

@@ -95,6 +95,7 @@ class FinTerms:
     fin_src: str            #: provenance text of the fin lift slope and sidewash
     warnings: tuple[str, ...]
     r1: float = 0.0         #: body half depth at the fin, DATCOM 5.3.1.1's r1 [m] (0: no body)
+    z_F: float = 0.0        #: fin height above the cg, body axes [m] (DATCOM 7.4.2.1's z_p)
 
 
 @dataclass(frozen=True)
@@ -137,6 +138,8 @@ class DatcomContext:
     #: a deck's experimental wing-body data ($EXPRnn), which replace the estimate: key
     #: (``CLa_wb``, ``Cma_wb``) -> (alphas [rad], values [1/rad], card name)
     experimental: dict | None = None
+    wing_cm0: float = 0.0           #: the wing's zero-lift C_m on S, c (a deck's CMO, 4.1.4.1)
+    deck_chord: float | None = None  #: a deck's CBARR in its own length unit (SUBLAT's x)
 
     @classmethod
     def build(cls, geometry: AircraftGeometry, condition: FlightCondition,

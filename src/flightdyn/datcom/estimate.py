@@ -86,6 +86,7 @@ def datcom_derivatives(geometry: AircraftGeometry, condition: FlightCondition,
                        wing_body_radius: float | None = None,
                        tail_body_radius: float | None = None,
                        experimental: dict | None = None,
+                       wing_cm0: float = 0.0, deck_chord: float | None = None,
                        name: str | None = None, title: str | None = None) -> DatcomResult:
     """Estimate the complete non-dimensional derivative set (module docstring).
 
@@ -105,6 +106,10 @@ def datcom_derivatives(geometry: AircraftGeometry, condition: FlightCondition,
     begins (:mod:`flightdyn.datcom.downwash`). ``experimental``: measured wing-body slopes
     that replace the estimate's, as Digital DATCOM substitutes a deck's $EXPRnn data
     (``{"CLa_wb" | "Cma_wb": (alphas [rad], values [1/rad], card name)}``).
+    ``wing_cm0`` (the wing's zero-lift C_m on S and c) and
+    ``deck_chord`` (a deck's CBARR in the deck's own length unit) enter the wing's C_n_beta
+    as Digital DATCOM's SUBLAT takes it (``aero.datcom_variant = "digital"``,
+    :mod:`flightdyn.datcom.wing_sideslip`).
     """
     ctx = DatcomContext.build(geometry, condition, mass, aero, CL=CL, CD0_wing=CD0_wing,
                               alpha_given=alpha_given,
@@ -113,6 +118,7 @@ def datcom_derivatives(geometry: AircraftGeometry, condition: FlightCondition,
                               wing_body_radius=wing_body_radius,
                               tail_body_radius=tail_body_radius,
                               experimental=experimental)
+    ctx = replace(ctx, wing_cm0=float(wing_cm0), deck_chord=deck_chord)
     ctx = longitudinal_derivatives(ctx)      # CL_alpha ... Cm_alphadot
     elevator(ctx)                            # CL_de, Cm_de
     ctx = replace(ctx, fin=fin_terms(ctx))

@@ -20,13 +20,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from ..estimation import lift
 from ._context import DEG, DatcomContext, _reynolds_per_length
 from .body import body_directional, body_side_force, body_sweep_factor, wing_position_dihedral
 from .charts import lookup
 from .planform import _dihedral, _twist, suction_oswald, twist_drag_factors
+from .tail_roll import fin_roll_rate, fin_tail_roll_damping, roll_damping_chart
+from .wing_sideslip import (two_panel_dihedral_effect, wing_alone_lift, wing_side_force,
+                            wing_yawing_moment)
 
 
 @dataclass(frozen=True)
@@ -77,15 +78,19 @@ def side_force(ctx: DatcomContext) -> None:
     the wing's own area and lift) - 0.0001 |Gamma[deg]| per deg (dihedral); body course eq.
     7.48 (:func:`~flightdyn.datcom.body.body_side_force`); fin course eq. 7.15."""
     w, S, A, L_c4, cosl, fn = ctx.w, ctx.S, ctx.A, ctx.L_c4, ctx.cosl, ctx.fin
-    CL_w_own = ctx.trim.CL * S / w.area
-    tl4, sl4 = math.tan(L_c4), math.sin(L_c4)
-    cy_b_cl2 = CL_w_own ** 2 * 6.0 * tl4 * sl4 / (math.pi * A * (A + 4.0 * cosl)) * w.area / S
-    cy_b_wing = cy_b_cl2 - 0.0001 * abs(math.degrees(_dihedral(w))) / DEG
+    if ctx.aero.datcom_variant == "digital":
+        cy_b_wing, wtxt = wing_side_force(ctx, wing_alone_lift(ctx))
+    else:
+        CL_w_own = ctx.trim.CL * S / w.area
+        tl4, sl4 = math.tan(L_c4), math.sin(L_c4)
+        cy_b_cl2 = (CL_w_own ** 2 * 6.0 * tl4 * sl4 / (math.pi * A * (A + 4.0 * cosl))
+                    * w.area / S)
+        cy_b_wing = cy_b_cl2 - 0.0001 * abs(math.degrees(_dihedral(w))) / DEG
+        wtxt = ("wing C_L,w^2 6 tan L sin L/(pi A (A + 4 cos L)) (S_w/S) - 0.0001 |Gamma[deg]| "
+                f"per deg (DATCOM 5.1.1.1; C_L^2 term {cy_b_cl2:.3g})")
     cy_b_body, bw = body_side_force(ctx)
     ctx.put("CY_beta", {"wing": cy_b_wing, "body": cy_b_body, "fin": -fn.k}, "wing + body + fin",
-            "wing C_L,w^2 6 tan L sin L/(pi A (A + 4 cos L)) (S_w/S) - 0.0001 |Gamma[deg]| per "
-            f"deg (DATCOM 5.1.1.1; C_L^2 term {cy_b_cl2:.3g}); body -2 K_i S_0/S (course "
-            "eq. 7.48); fin -C_L_alpha,F (1 + d sigma/d beta) eta_v S_F/S (course eq. 7.15). "
+            wtxt + "; body -2 K_i S_0/S (course eq. 7.48); fin -C_L_alpha,F (1 + d sigma/d beta) eta_v S_F/S (course eq. 7.15). "
             + fn.fin_src, bw + list(fn.warnings))
 
 
@@ -93,7 +98,8 @@ def dihedral_effect(ctx: DatcomContext) -> None:
     """C_l_beta = wing charts + body position + fin (puts ``Cl_beta``).
 
     Wing: C_L((Cl_b/C_L)_L K_ML + (Cl_b/C_L)_A) + theta tan L (dCl_b/theta tan L) + Gamma
-    (Cl_b/Gamma) K_MG (DATCOM 5.1.2.1, figures 5.1.2.1-27 to -30B), the sweep term times the
+    (Cl_b/Gamma) K_MG (DATCOM 5.1.2.1, figures 5.1.2.1-27 to -30B) on the wing's own lift,
+    area and span (S_w b_w)/(S b), as Digital DATCOM's SUBLAT converts it; the sweep term times the
     body's K_f (DATCOM 5.2.2.1); wing-body 1.2 sqrt(A) (z_w/b)(2d/b) per deg (DATCOM
     5.2.2.1); fin -C_Y_beta,F z_F/b (course eq. 7.25)."""
     w, S, b, M, A, lam = ctx.w, ctx.S, ctx.b, ctx.M, ctx.A, ctx.lam
@@ -109,10 +115,17 @@ def dihedral_effect(ctx: DatcomContext) -> None:
     theta_deg = math.degrees(_twist(w))
     gamma_deg = math.degrees(_dihedral(w))
     kf, w7, kf_txt = body_sweep_factor(ctx)
-    clb_w_deg = (CLw * (swp * kml * kf + cla_) + theta_deg * math.tan(L_c4) * tw
-                 + gamma_deg * gam * kmg) * w.area / S
+    # the charts are per unit of the wing's own lift, on its own area and span (DATCOM
+    # 5.1.2.1): C_L S/S_w times (S_w b_w)/(S b), as Digital DATCOM's SUBLAT converts them
+    clb_w_deg = ((CLw * S / w.area * (swp * kml * kf + cla_) + theta_deg * math.tan(L_c4) * tw
+                  + gamma_deg * gam * kmg) * w.area * w.span / (S * b))
+    clb_w = clb_w_deg / DEG
+    if ctx.aero.datcom_variant == "digital" and len(w.panels) == 2 and ctx.f is None:
+        clb_w, tp_txt, tp_w = two_panel_dihedral_effect(ctx, CLw)
+        kf_txt += "; " + tp_txt
+        w7 = w7 + tp_w
     clb_zw = wing_position_dihedral(ctx)
-    ctx.put("Cl_beta", {"wing": clb_w_deg / DEG, "wing_body": clb_zw, "fin": -fn.k * fn.z_Fs / b},
+    ctx.put("Cl_beta", {"wing": clb_w, "wing_body": clb_zw, "fin": -fn.k * fn.z_Fs / b},
             "wing charts + body position + fin",
             "wing: C_L((Cl_b/C_L)_L K_ML + (Cl_b/C_L)_A) + theta tan L (dCl_b/theta tan L) + "
             "Gamma (Cl_b/Gamma) K_MG (DATCOM 5.1.2.1, figures 5.1.2.1-27 to -30B, Digital "
@@ -131,19 +144,22 @@ def directional_stability(ctx: DatcomContext) -> None:
     wing's area and span."""
     w, S, b, A, L_c4, cosl, fn = ctx.w, ctx.S, ctx.b, ctx.A, ctx.L_c4, ctx.cosl, ctx.fin
     cnb_body, nb_src, nbw = body_directional(ctx)
-    CL_w_own = ctx.trim.CL * S / w.area
-    tl4, sl4 = math.tan(L_c4), math.sin(L_c4)
-    x_bar = (w.x_ac - ctx.x_cg) / w.mac
-    cnb_wing = (CL_w_own ** 2 * (1.0 / (4.0 * math.pi * A) - tl4 / (math.pi * A * (A + 4.0 * cosl))
-                                 * (cosl - A / 2.0 - A * A / (8.0 * cosl) + 6.0 * x_bar * sl4 / A))
-                * w.area * w.span / (S * b))
+    if ctx.aero.datcom_variant == "digital":
+        cnb_wing, wtxt = wing_yawing_moment(ctx, wing_alone_lift(ctx))
+    else:
+        CL_w_own = ctx.trim.CL * S / w.area
+        tl4, sl4 = math.tan(L_c4), math.sin(L_c4)
+        x_bar = (w.x_ac - ctx.x_cg) / w.mac
+        cnb_wing = (CL_w_own ** 2 * (1.0 / (4.0 * math.pi * A) - tl4 / (math.pi * A * (
+            A + 4.0 * cosl)) * (cosl - A / 2.0 - A * A / (8.0 * cosl) + 6.0 * x_bar * sl4 / A))
+            * w.area * w.span / (S * b))
+        wtxt = ("wing C_L,w^2 [1/(4 pi A) - tan L/(pi A (A + 4 cos L)) (cos L - A/2 - A^2/(8 "
+                "cos L) + 6 x sin L/A)] (S_w b_w)/(S b) (DATCOM 5.1.3.1, low-speed form; x = "
+                f"{x_bar:.3f}, the wing's a.c. aft of the cg over its MAC)")
     ctx.put("Cn_beta", {"fin": fn.k * fn.l_Fs / b, "body": cnb_body, "wing": cnb_wing},
             "fin + body + wing",
             "fin C_L_alpha,F (1 + d sigma/d beta) eta_v S_F l_F/(S b) (course eq. 7.35, 7.46); "
-            + nb_src + "; wing C_L,w^2 [1/(4 pi A) - tan L/(pi A (A + 4 cos L)) (cos L - A/2 - "
-            f"A^2/(8 cos L) + 6 x sin L/A)] (S_w b_w)/(S b) (DATCOM 5.1.3.1, low-speed form; x = "
-            f"{x_bar:.3f}, the wing's a.c. aft of the cg over its MAC)",
-            list(fn.warnings) + nbw)
+            + nb_src + "; " + wtxt, list(fn.warnings) + nbw)
 
 
 # ------------------------------------------------------------------ roll rate
@@ -153,23 +169,14 @@ def roll_damping(ctx: DatcomContext) -> RollDamping:
     Wing: beta C_l_p/kappa from DATCOM figures 7.1.2.2-20A..D (Digital DATCOM SUBRYW,
     interpolated in taper) at beta A/kappa and Lambda_beta, times kappa/beta (course eq.
     7.51) and the dihedral factor (eq. 7.52); drag-due-to-lift term (Cl_p)_CDL/C_L^2 C_L^2 -
-    C_D0/8 (figure 7.1.2.2-24); fin -2 C_L_alpha,F (S_F/S)(z_F/b)^2 (course eq. 7.25)."""
+    C_D0/8 (figure 7.1.2.2-24); fin and horizontal tail by
+    :func:`~flightdyn.datcom.tail_roll.fin_tail_roll_damping` (DATCOM 7.4.2.2 or course eq.
+    7.25)."""
     w, aero, S, b, M, A, lam = ctx.w, ctx.aero, ctx.S, ctx.b, ctx.M, ctx.A, ctx.lam
     L_c4, fn, CL = ctx.L_c4, ctx.fin, ctx.trim.CL
     kap = aero.section_lift_slope / lift.TWO_PI
     beta_m = math.sqrt(1.0 - M * M)
-    # elliptic lifting line (derived from the monoplane equation for the antisymmetric
-    # mode): Cl_p = -(a0/8) / (1 + 2 a0/(pi A)); compressible by Prandtl-Glauert scaling
-    # beta Cl_p/kappa = f(beta A/kappa) as in course eq. 7.51
-    Ab = beta_m * A / kap
-    sweep_beta = math.degrees(math.atan(math.tan(L_c4) / beta_m))
-    tapers = (0.0, 0.25, 0.5, 1.0)
-    vals, pw = [], []
-    for fig in ("7.1.2.2-20A", "7.1.2.2-20B", "7.1.2.2-20C", "7.1.2.2-20D"):
-        v_, w_ = lookup(fig, Ab, sweep_beta)
-        vals.append(v_)
-        pw += w_
-    chart_v = float(np.interp(min(max(lam, 0.0), 1.0), tapers, vals))
+    chart_v, Ab, sweep_beta, pw = roll_damping_chart(A, lam, L_c4, M, kap)
     scale = (w.area / S) * (w.span / b) ** 2   # chart on the wing's own area and span
     clp0 = chart_v * kap / beta_m * scale
     zr = ctx.Z_w / (w.span / 2.0)
@@ -178,13 +185,17 @@ def roll_damping(ctx: DatcomContext) -> RollDamping:
     cdl, w10 = lookup("7.1.2.2-24", abs(math.degrees(L_c4)), A)
     CD0_w = ctx.trim.CD0 if ctx.CD0_wing is None else ctx.CD0_wing   # the wing's own share
     clp_drag = (cdl * CL * CL - 0.125 * CD0_w) * scale
-    ctx.put("Cl_p", {"wing": clp0 * fac + clp_drag, "fin": -2.0 * fn.kr * (fn.z_Fs / b) ** 2},
-            "wing chart + drag term + fin",
+    tr = fin_tail_roll_damping(ctx)
+    comps = {"wing": clp0 * fac + clp_drag, "fin": tr.fin}
+    if tr.tail:
+        comps["horizontal_tail"] = tr.tail
+    ctx.put("Cl_p", comps, "wing chart + drag term + fin" + (" + horizontal tail" if tr.tail
+                                                               else ""),
             f"wing: (beta Cl_p/kappa) = {chart_v:.4f} at beta A/kappa = {Ab:.2f}, Lambda_beta = "
             f"{sweep_beta:.1f} deg (DATCOM figures 7.1.2.2-20A..D, Digital DATCOM SUBRYW, "
             "interpolated in taper), times kappa/beta (course eq. 7.51) and the dihedral factor "
             "(eq. 7.52); drag-due-to-lift term (Cl_p)_CDL/C_L^2 C_L^2 - C_D0/8 (figure "
-            "7.1.2.2-24); fin -2 C_L_alpha,F (S_F/S) (z_F/b)^2 (course eq. 7.25)", pw + w10)
+            "7.1.2.2-24); " + tr.src, pw + w10 + tr.warnings)
     return RollDamping(kap, beta_m, chart_v, scale, zr, CD0_w)
 
 
@@ -202,9 +213,8 @@ def wing_rate_factor(ctx: DatcomContext) -> RateFactor:
     C_L,w S/S_w), converted to S and b as C_l_p is."""
     w, aero, S, A = ctx.w, ctx.aero, ctx.S, ctx.A
     lf, tr = ctx.lift, ctx.trim
-    wb = lf.wb
     rw: list[str] = []
-    a_wing = wb["a_e"] if wb is not None else lf.a_w        # per rad, on S
+    a_wing = lf.wb["a_e"] if lf.wb is not None else lf.a_w  # per rad, on S
     x_w = tr.alpha_e + w.incidence - aero.alpha_zero_lift   # wing angle from zero lift
     CL_wa = a_wing * x_w                                     # wing-alone C_L on S
     CL_own = CL_wa * S / w.area
@@ -296,8 +306,8 @@ def roll_rate_yawing_moment(ctx: DatcomContext, rd: RollDamping, kf: RateFactor)
 
     Wing (K - 1) C_l_p,W tan(alpha - alpha_0) + (b_w/b)^2 (S_w/S) [K (c_np/C_L)_M C_L,w +
     (Delta C_n_p/theta) theta] as Digital DATCOM SUBRYW assembles it, (c_np/C_L)_M by course
-    eq. 7.57-7.59, the twist term from figure 7.1.2.3-12; stability axes; fin -2 C_L_alpha,F
-    (S_F/S) l_F z_F/b^2 (course eq. 7.35)."""
+    eq. 7.57-7.59, the twist term from figure 7.1.2.3-12; stability axes; fin by
+    :func:`~flightdyn.datcom.tail_roll.fin_roll_rate` (DATCOM 7.4.2.3 or course eq. 7.35)."""
     g, w, b, M, A, lam = ctx.geometry, ctx.w, ctx.b, ctx.M, ctx.A, ctx.lam
     L_c4, cosl, fn = ctx.L_c4, ctx.cosl, ctx.fin
     theta_w = math.degrees(_twist(w))                        # deg, negative for washout
@@ -313,15 +323,14 @@ def roll_rate_yawing_moment(ctx: DatcomContext, rd: RollDamping, kf: RateFactor)
     dcnp_t, wt1 = lookup("7.1.2.3-12", lam, A)
     cnp_w = ((kf.K_np - 1.0) * clp_w * math.tan(kf.x_w)
              + rd.scale * (kf.K_np * cnpM * kf.CL_own + dcnp_t * theta_w))
-    ctx.put("Cn_p", {"wing": cnp_w, "fin": -2.0 * fn.kr * fn.l_Fs * fn.z_Fs / b ** 2},
-            "wing DATCOM 7.1.2.3 + fin",
+    fr = fin_roll_rate(ctx)
+    ctx.put("Cn_p", {"wing": cnp_w, "fin": fr.Cn_p}, "wing DATCOM 7.1.2.3 + fin",
             "wing (K - 1) C_l_p,W tan(alpha - alpha_0) + (b_w/b)^2 (S_w/S) [K (c_np/C_L)_M C_L,w "
             "+ (Delta C_n_p/theta) theta] (DATCOM 7.1.2.3 as Digital DATCOM SUBRYW assembles it; "
             f"(c_np/C_L)_M = {cnpM:.4f} by course eq. 7.57-7.59, twist term {dcnp_t:.4g} per deg "
             f"from figure 7.1.2.3-12 (rate_tables.json), theta = {theta_w:.2f} deg; {kf.k_src}; "
             f"C_L,w = {kf.CL_wa:.4f}, the wing-alone lift at alpha - alpha_0 = "
-            f"{math.degrees(kf.x_w):.2f} deg); stability axes; fin -2 C_L_alpha,F (S_F/S) l_F "
-            "z_F / b^2 (course eq. 7.35)",
+            f"{math.degrees(kf.x_w):.2f} deg); stability axes; fin " + fr.Cn_p_src,
             list(kf.warnings) + wt1 + list(kf.k_warns))
 
 
@@ -330,8 +339,8 @@ def roll_rate_side_force(ctx: DatcomContext, rd: RollDamping, kf: RateFactor) ->
 
     Wing (b_w/b)(S_w/S) [3 sin Gamma (1 - 4 z/b sin Gamma) (C_l_p)_{Gamma=0} + K
     (C_Y_p/C_L)_M C_L,w] as Digital DATCOM SUBRYW assembles it, (C_Y_p/C_L) at C_L = 0, M = 0
-    from figures 7.1.2.1-9A..C with DATCOM's compressibility factor; fin 2 C_L_alpha,F
-    (S_F/S) z_F/b (course eq. 7.15; d sigma/d p neglected)."""
+    from figures 7.1.2.1-9A..C with DATCOM's compressibility factor; fin by
+    :func:`~flightdyn.datcom.tail_roll.fin_roll_rate` (DATCOM 7.4.2.1 or course eq. 7.15)."""
     w, S, b, M, A, lam = ctx.w, ctx.S, ctx.b, ctx.M, ctx.A, ctx.lam
     L_c4, cosl, fn = ctx.L_c4, ctx.cosl, ctx.fin
     gam_w = _dihedral(w)
@@ -351,13 +360,13 @@ def roll_rate_side_force(ctx: DatcomContext, rd: RollDamping, kf: RateFactor) ->
                * cyp_cl0)
     cyp_g = 3.0 * math.sin(gam_w) * (1.0 - 2.0 * rd.zr * math.sin(gam_w)) * clp_g0
     cyp_w = (w.area / S) * (w.span / b) * (cyp_g + kf.K_np * cyp_clM * kf.CL_own)
-    ctx.put("CY_p", {"wing": cyp_w, "fin": 2.0 * fn.kr * fn.z_Fs / b}, "wing DATCOM 7.1.2.1 + fin",
+    fr = fin_roll_rate(ctx)
+    ctx.put("CY_p", {"wing": cyp_w, "fin": fr.CY_p}, "wing DATCOM 7.1.2.1 + fin",
             "wing (b_w/b)(S_w/S) [3 sin Gamma (1 - 4 z/b sin Gamma) (C_l_p)_{Gamma=0} + K "
             "(C_Y_p/C_L)_M C_L,w] (DATCOM 7.1.2.1 as Digital DATCOM SUBRYW assembles it; "
             f"(C_Y_p/C_L) = {cyp_cl0:.4f} at C_L = 0, M = 0 from figures 7.1.2.1-9A..C "
             f"(rate_tables.json), {cyp_clM:.4f} with DATCOM's compressibility factor; "
-            f"{kf.k_src}; C_L,w = {kf.CL_wa:.4f}); fin 2 C_L_alpha,F (S_F/S) z_F/b (course eq. "
-            "7.15; d sigma/d p neglected)",
+            f"{kf.k_src}; C_L,w = {kf.CL_wa:.4f}); fin " + fr.CY_p_src,
             list(kf.warnings) + wy1 + wy2 + wy3 + list(kf.k_warns))
 
 
@@ -453,3 +462,4 @@ def _fin_yaw_rate_lift(ctx: DatcomContext) -> tuple[float, str]:
         return fn.k, ("C_L_alpha,F (1 + d sigma/d beta) eta_v (S_F/S) (the sidewash factor, "
                       "datcom_variant 'digital')")
     return fn.kr, "C_L_alpha,F (S_F/S) (no sidewash factor, datcom_variant 'course')"
+
