@@ -99,9 +99,9 @@ def commands(body: str) -> list[tuple[str, str]]:
 
 def _run_python(block: Block, namespace: dict, page: str) -> str:
     buf = io.StringIO()
-    # blank lines before the body: a traceback names the line of the page itself
-    code = compile("\n" * block.line + block.body, page, "exec")
     try:
+        # blank lines before the body: a traceback names the line of the page itself
+        code = compile("\n" * block.line + block.body, page, "exec")
         with contextlib.redirect_stdout(buf):
             exec(code, namespace)  # noqa: S102 - our own documentation's code, never user input
     except Exception:
