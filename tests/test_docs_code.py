@@ -104,6 +104,7 @@ def test_the_cli_reference_lists_every_command(site):
     html = (out / "reference" / "cli" / "index.html").read_text(encoding="utf-8")
     for name in cli.commands:
         assert f"flightdyn {name}" in html, name
+    assert "Sentinel" not in html, "an option without a default shows click's sentinel"
 
 
 def test_the_api_reference_documents_the_entry_points(site):

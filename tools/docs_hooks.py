@@ -99,3 +99,13 @@ def on_page_markdown(markdown, page, config, files):
     if uri in _runs:
         markdown = docs_blocks.render(markdown, _runs[uri])
     return _relink(markdown, uri)
+
+
+#: click 8.3 marks an option without a default with a sentinel, which mkdocs-click 0.9
+#: prints in the CLI reference's Default column as is
+_UNSET = "<td><code>Sentinel.UNSET</code></td>"
+
+
+def on_page_content(html, page, config, files):
+    """The CLI reference's options without a default say '-', not click's sentinel."""
+    return html.replace(_UNSET, "<td>-</td>")
