@@ -71,6 +71,7 @@ nav:
       - Bring a MATLAB model: how-to/matlab-model.md
       - Compare with python-control: how-to/python-control.md
       - Batch simulation: how-to/batch-simulation.md
+      - A one-page HTML report of an aircraft: report.md
   - Reference:
       - Python API: reference/api.md
       - Python API in a notebook: python-api.md
