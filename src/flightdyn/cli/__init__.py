@@ -64,9 +64,10 @@ def _register_extensions() -> None:
     from .linear import COMMANDS as _linear_commands
     from .nonlinear import COMMANDS as _nonlinear_commands
     from .rotor import rotor as _rotor
+    from .sweep import COMMANDS as _sweep_commands
     cli.add_command(_rotor)
     for cmd in (_linear_commands + _nonlinear_commands + _geometry_commands
-                + _handling_commands + _demo_commands):
+                + _handling_commands + _demo_commands + _sweep_commands):
         cli.add_command(cmd)
     add_output_options(cli)  # --plain and --quiet on the root and on every command
 

@@ -28,6 +28,11 @@ __all__ = ["default_chunk_size", "chunks_of", "run_points", "read_checkpoint", "
 
 _MAGIC = "flightdyn-sweep-checkpoint-1"
 
+#: Below this many points a local sweep runs in this process: starting a pool of worker
+#: processes (each imports numpy, scipy and flightdyn) costs about as much as computing
+#: this many points (benchmarks/bench_sweep.py).
+POOL_MIN_POINTS = 200
+
 
 def default_chunk_size(n_points: int, workers: int) -> int:
     """An eighth of a worker's share of the points, within 8..64 (module docstring)."""
@@ -121,7 +126,7 @@ def _client(scheduler: str, jobs: int):
                          "'flightdyn[dask]'", field="--scheduler") from None
     if scheduler == "auto":
         cluster = LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True,
-                               dashboard_address=None)
+                               dashboard_address=":0")  # any free port, never a clash
         return Client(cluster), cluster
     if not scheduler.startswith(("tcp://", "tls://", "inproc://", "ws://", "wss://")):
         raise InputError(f"'{scheduler}': give 'auto' or a scheduler address such as "
@@ -140,7 +145,16 @@ def _run_dask(spec, chunks, on_rows, scheduler: str, jobs: int) -> None:
         spec_f = client.scatter(spec, broadcast=True)
         futures = client.map(evaluate_chunk, [spec_f] * len(chunks), chunks, pure=False)
         for fut in as_completed(futures):
-            on_rows(fut.result())
+            try:
+                rows = fut.result()
+            except (ImportError, RuntimeError) as exc:
+                if isinstance(exc, RuntimeError) and "deserializ" not in str(exc):
+                    raise
+                raise InputError("the Dask scheduler or its workers cannot load the sweep's "
+                                 f"task ({str(exc).splitlines()[0]}): install the same "
+                                 "flightdyn (with its sweep package) where the scheduler and "
+                                 "the workers run", field="--scheduler") from None
+            on_rows(rows)
     finally:
         client.close()
         if cluster is not None:
@@ -166,7 +180,7 @@ def run_points(spec: SweepSpec, points: list[int], *, jobs: int | None = None,
         return
     if scheduler:
         _run_dask(spec, chunks, on_rows, scheduler, jobs)
-    elif jobs == 1 or len(chunks) == 1:
+    elif jobs == 1 or len(chunks) == 1 or len(points) < POOL_MIN_POINTS:
         _run_here(spec, chunks, on_rows)
     else:
         _run_pool(spec, chunks, on_rows, min(jobs, len(chunks)))

@@ -180,8 +180,9 @@ def point_model(base, *, mass: float | None = None, cg: float | None = None,
         model = replace(model, body=RigidBody(mass, model.body.inertia * r, model.body.g))
     if cg is not None:
         if cg_ref is None:
-            raise InputError("--cg needs the cg position the data refer to: this target "
-                             "states none; give --cg-ref (fraction of the MAC)", field="--cg")
+            raise InputError("a cg axis needs the cg position the derivatives refer to, and this "
+                             "target states none: give --cg-ref (fraction of the MAC)",
+                             field="--cg")
         dx = (cg - cg_ref) * model.aero.c
         if dx != 0.0:
             model = replace(model, aero=ShiftedAero(model.aero, dx),
