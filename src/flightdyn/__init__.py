@@ -41,6 +41,8 @@ _LAZY = {
     "handling": ("flightdyn.handling", None),
     "nonlinear_model": ("flightdyn.api", "nonlinear_model"),
     "rotor": ("flightdyn.api.rotor", None),
+    # the subpackage, callable like handling: fd.sweep(...) is flightdyn.sweep.sweep(...)
+    "sweep": ("flightdyn.sweep", None),
     "deg": ("flightdyn.units", "deg"), "ft": ("flightdyn.units", "ft"),
     "catalogue": ("flightdyn.catalog", "names"),
 }

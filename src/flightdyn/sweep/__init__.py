@@ -4,7 +4,8 @@ grid of altitude, speed, mass, cg, condition, geometry fields and Monte Carlo sa
 :func:`plan` turns what a user types (``'0:40000:5000ft'``, ``'0.6:0.8:0.1 mach'``,
 ``{'wing.span': '10:12:0.5m'}``, ``['Cm_q=10%']``) into a :class:`SweepSpec`;
 :func:`compute` runs it (this process, a local pool on every core, or a Dask cluster) and
-returns the table; :func:`sweep` is the two (``fd.sweep``). The parts:
+returns the table; :func:`sweep` is the two; the package itself is callable as
+:func:`sweep` (``fd.sweep(...)``). The parts:
 
 - :mod:`.grid`: axes, ranges and lists with units, point ids;
 - :mod:`.variants`: the model of a point (geometry edits, mass, cg, perturbed coefficients);
@@ -18,6 +19,8 @@ See docs/sweep.md.
 from __future__ import annotations
 
 import os
+import sys
+import types
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
@@ -223,3 +226,15 @@ def sweep(target: str | os.PathLike, *, jobs: int | None = None, scheduler: str 
     df = compute(spec, jobs=jobs, scheduler=scheduler, chunk_size=chunk_size,
                  checkpoint=checkpoint, resume=resume, progress=progress)
     return to_dataset(spec, df) if as_dataset else df
+
+
+class _CallableModule(types.ModuleType):
+    """The package, callable: ``fd.sweep(...)`` is :func:`sweep` whether or not
+    ``flightdyn.sweep`` was imported before (a function of the package's name would be
+    shadowed by the subpackage as soon as it is imported; as :mod:`flightdyn.handling`)."""
+
+    def __call__(self, target, **options):
+        return sweep(target, **options)
+
+
+sys.modules[__name__].__class__ = _CallableModule

@@ -81,7 +81,8 @@ def _range(body: str, flag: str, text: str) -> list[float]:
         raise InputError(f"bad range '{text}': the numbers must be finite", field=flag)
     if not step > 0 or stop < start:
         raise InputError(f"bad range '{text}': STEP must be positive and STOP not below START "
-                         f"(got start {start:g}, stop {stop:g}, step {step:g})", field=flag)
+                         f"(got start {start:g}, stop {stop:g}, step {step:g}); expected {_HELP}",
+                         field=flag)
     n = int(math.floor((stop - start) / step + 1e-9)) + 1
     if n > MAX_POINTS:
         raise InputError(f"bad range '{text}': {n} values, more than {MAX_POINTS}", field=flag)

@@ -41,11 +41,8 @@ def to_dataframe(spec: SweepSpec, rows) -> "pandas.DataFrame":
                                    columns=cols)
     df["point"] = df["point"].astype("int64")
     df["trimmed"] = df["trimmed"].astype(bool)
-    df["status"] = df["status"].astype(object)
     for a in spec.axes:
-        if a.kind in ("condition",):
-            df[a.column] = df[a.column].astype(object)
-        elif a.kind == "sample":
+        if a.kind == "sample":
             df[a.column] = df[a.column].astype("int64")
     df.attrs["sweep"] = spec.to_dict()
     return df
@@ -126,6 +123,9 @@ def read_table(path: str | os.PathLike):
     if p.suffix.lower() == ".parquet":
         return pd.read_parquet(p, engine="pyarrow")
     if p.suffix.lower() == ".csv":
-        return pd.read_csv(p, float_precision="round_trip")
+        # pandas >= 3 reads floats exactly by default (and deprecates the option)
+        exact = {} if int(pd.__version__.split(".")[0]) >= 3 else {"float_precision":
+                                                                   "round_trip"}
+        return pd.read_csv(p, **exact)
     raise InputError(f"cannot read a table from '{p.name}'; give a .parquet or .csv file",
                      field="path")
