@@ -61,7 +61,7 @@ def _machine() -> dict:
 
 
 def _spec(quick: bool):
-    alt = "0:40000:10000ft" if quick else "0:40000:5000ft"
+    alt = "0:40000:10000ft" if quick else "0:40000:2500ft"
     mach = "0.5:0.85:0.05 mach" if quick else "0.5:0.85:0.025 mach"
     return sw.plan(TARGET, altitude=alt, speed=mach, aircraft_class="III", category="B")
 
@@ -182,6 +182,7 @@ def main() -> None:
     args = ap.parse_args()
     spec = _spec(args.quick)
     chunks = (1, 16) if args.quick else (1, 4, 16, 64)
+    sw.compute(spec, jobs=1)  # warm: the model cache and every import
     result = {"machine": _machine()}
     result["parts_s"] = parts_of_a_point(spec, 40)
     result["differences_s"] = batched_differences()

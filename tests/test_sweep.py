@@ -320,3 +320,26 @@ def test_local_pool_gives_the_same_table(monkeypatch, small):
     monkeypatch.setattr(run, "POOL_MIN_POINTS", 0)  # use the pool even for 8 points
     spec, df = small
     pd.testing.assert_frame_equal(sw.compute(spec, jobs=2, chunk_size=2), df, check_exact=True)
+
+
+def test_condition_axis_trims_each_condition():
+    df = fd_sweep("b747-fc9", condition=["level", "turn:30deg", "climb:2deg"])
+    assert list(df["condition"]) == ["level", "turn:30deg", "climb:2deg"] and df["trimmed"].all()
+    n = df["load_factor [-]"].to_numpy()
+    assert n[0] == pytest.approx(1.0, abs=1e-9)
+    turn = flightdyn.trim("b747-fc9", "turn:30deg")  # the point is that trim
+    assert n[1] == turn.load_factor and df["phi [rad]"][1] == turn.x[6]
+    assert n[1] > 1.1  # a banked turn pulls more than 1 g
+    assert df["theta [rad]"][2] - df["alpha [rad]"][2] == pytest.approx(math.radians(2),
+                                                                      abs=1e-9)
+
+
+def test_progress_bar_on_a_terminal_hidden_by_quiet(monkeypatch):
+    from flightdyn.cli import output as cli_output
+    monkeypatch.setattr(cli_output, "_stderr_is_terminal", lambda: True)
+    args = ["sweep", "b747-fc9", "--altitude", "30000,40000ft", "--jobs", "1", "--json"]
+    shown = CliRunner().invoke(cli, args)
+    assert shown.exit_code == 0 and "sweep 2 points" in shown.stderr
+    quiet = CliRunner().invoke(cli, args + ["--quiet"])
+    assert quiet.exit_code == 0 and "sweep 2 points" not in quiet.stderr
+    assert json.loads(quiet.stdout)["points"] == 2
