@@ -136,10 +136,21 @@ def set_field_text(text: str, field: str, value: float, unit: str) -> str:
 
 # --- the models -----------------------------------------------------------------------------
 
-@lru_cache(maxsize=32)
 def base_model(target: str, derivatives: str | None, sets: tuple = ()):
     """(NonlinearAircraft, reference cg h or None, notes) of ``target``; ``sets`` are
-    ((field, SI value, SI unit), ...) geometry edits. Cached per process."""
+    ((field, SI value, SI unit), ...) geometry edits. Cached per process, a file's by its
+    modification time and size too (an edited file is read again)."""
+    p = Path(target)
+    try:
+        st = p.stat() if p.is_file() else None
+    except OSError:
+        st = None
+    stamp = (st.st_mtime_ns, st.st_size) if st is not None else None
+    return _base_model(target, stamp, derivatives, sets)
+
+
+@lru_cache(maxsize=32)
+def _base_model(target: str, stamp, derivatives: str | None, sets: tuple):
     from ..eom.model import NonlinearAircraft
     if sets:
         from ..io.estimate_file import loads_estimate
