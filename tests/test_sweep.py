@@ -214,6 +214,20 @@ def test_cli_resume_from_a_partial_checkpoint(tmp_path):
     lines = ck.read_text(encoding="utf-8").splitlines(keepends=True)
     ck.write_text("".join(lines[:2]) + lines[2][:10], encoding="utf-8")
     out.unlink()
+    # interrupted again after one more row: the half line is gone, every line is a row
+    seen = []
+
+    class Stop(Exception):
+        pass
+
+    def stop(done, total):
+        seen.append(done)
+        if len(seen) > 1:
+            raise Stop
+    with pytest.raises(Stop):
+        sw.compute(spec, jobs=1, chunk_size=1, checkpoint=ck, resume=True, progress=stop)
+    lines = ck.read_text(encoding="utf-8").splitlines()
+    assert len(lines) == 3 and all(json.loads(line) for line in lines)
     r = _cli(args + ["--resume"])
     assert r.exit_code == 0, r.output
     assert out.read_text(encoding="utf-8") == full and not ck.exists()

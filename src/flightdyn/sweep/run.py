@@ -80,6 +80,12 @@ class Checkpoint:
 
     def __init__(self, path: str | os.PathLike, spec: SweepSpec, *, append: bool) -> None:
         self.path = Path(path)
+        if append:  # drop a half-written last line, so that the next row starts a line
+            data = self.path.read_bytes()
+            keep = data.rfind(b"\n") + 1
+            if keep < len(data):
+                with open(self.path, "r+b") as fh:
+                    fh.truncate(keep)
         self._fh = open(self.path, "a" if append else "w", encoding="utf-8")
         if not append:
             self._fh.write(json.dumps({"format": _MAGIC, "spec": spec.to_dict()}) + "\n")
