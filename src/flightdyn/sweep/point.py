@@ -9,8 +9,12 @@ computed in one process, a pool or a Dask cluster, in any chunking (tested bitwi
 A target kind is a :class:`PointKind` in :data:`KINDS`, chosen by :func:`kind_of` from the
 target's text: ``'nonlinear'`` (the 6-DOF model of a catalogue aircraft, an aircraft file
 or a geometry's estimate: :mod:`flightdyn.eom`) is the one shipped. Another source of
-trimmed linear models (JSBSim aircraft, ``jsbsim:NAME``) plugs in by registering a kind
-with the same two methods; until then such a target is refused, naming what is valid.
+trimmed linear models (JSBSim aircraft, ``jsbsim:NAME``) plugs in as a kind with the same
+two methods (``columns``, ``evaluate``: trim, linearise, then :func:`_modes_and_levels`
+on its Linearization-like result), entered in :data:`KINDS` in this module (every worker
+imports it, so the kind exists wherever a chunk runs; the kind imports its own module
+lazily); :data:`PENDING` names its prefix, and until the kind is there such a target is
+refused, naming what is valid.
 
 A point that does not trim is a row with ``trimmed`` False and the trim's reason in
 ``status``; a point that fails for another reason (outside the atmosphere, a model that
