@@ -17,7 +17,9 @@ the figures to compare are the ratios to the one-process run of the same grid):
 3. points per second of :func:`flightdyn.sweep.compute`: one process; a local pool of 1
    and 2 workers; a Dask LocalCluster of 1 and 2 worker processes started here (the
    cluster's start-up timed apart), at chunk sizes 1, 4, 16 and 64;
-4. memory per point: the table's bytes per row and the peak Python allocation of
+4. the same on a larger grid (2349 points) at the default chunk size: one process, a pool
+   of 2 workers, a 2-worker LocalCluster;
+5. memory per point: the table's bytes per row and the peak Python allocation of
    evaluating one chunk, per point (tracemalloc).
 """
 
@@ -163,6 +165,27 @@ def throughput(spec, chunks) -> dict:
     return out
 
 
+def scaling(quick: bool) -> dict:
+    """Points per second of a larger grid at the default chunk size: one process, a pool of
+    2 workers, a 2-worker LocalCluster (started apart): where the workers' start-up is
+    amortised."""
+    spec = sw.plan(TARGET, altitude="0:40000:1000ft" if quick else "0:40000:500ft",
+                   speed="0.5:0.85:0.0125 mach", aircraft_class="III", category="B")
+    out = {"points": spec.n_points, "one_process": _rate(spec, jobs=1),
+           "pool_2": _rate(spec, jobs=2)}
+    from distributed import Client, LocalCluster
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                           dashboard_address=":0")
+    client = Client(cluster)
+    client.run(lambda: __import__("flightdyn.sweep.point"))
+    try:
+        out["dask_2"] = _rate(spec, scheduler=cluster.scheduler_address, jobs=2)
+    finally:
+        client.close()
+        cluster.close()
+    return out
+
+
 def memory_per_point(spec) -> dict:
     df = sw.compute(spec, jobs=1)
     chunk = list(range(min(64, spec.n_points)))
@@ -187,6 +210,7 @@ def main() -> None:
     result["parts_s"] = parts_of_a_point(spec, 40)
     result["differences_s"] = batched_differences()
     result["points_per_s"] = throughput(spec, chunks)
+    result["scaling_points_per_s"] = scaling(args.quick)
     result["memory"] = memory_per_point(spec)
     result["load_average_after"] = os.getloadavg()
     text = json.dumps(result, indent=2)
