@@ -2,7 +2,7 @@
 
 The points are cut into chunks of consecutive ids; a chunk is one task
 (:func:`flightdyn.sweep.point.evaluate_chunk`). The chunk size balances the scheduling
-cost of a task (about a millisecond on Dask, less on a local pool) against the load
+cost of a task (about 4 ms on a local Dask cluster, as much as a point) against the load
 balance at the end of the run: by default a chunk is an eighth of a worker's share, at
 least 8 and at most 64 points (benchmarks/bench_sweep.py measures the figures behind the
 choice; docs/performance.md records them).
