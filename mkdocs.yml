@@ -72,6 +72,7 @@ nav:
       - Compare with python-control: how-to/python-control.md
       - Batch simulation: how-to/batch-simulation.md
       - A one-page HTML report of an aircraft: report.md
+      - Sweep the flight envelope: sweep.md
   - Reference:
       - Python API: reference/api.md
       - Python API in a notebook: python-api.md
