@@ -9,5 +9,8 @@ works without it and the error then says how to install it.
 """
 
 from .paths import JSBSimAircraft, is_jsbsim_target, locate
+from .session import (JSBSimCondition, JSBSimSession, JSBSimTrim, JSBSimTrimError,
+                      open_session, trimmed)
 
-__all__ = ["JSBSimAircraft", "is_jsbsim_target", "locate"]
+__all__ = ["JSBSimAircraft", "is_jsbsim_target", "locate", "JSBSimCondition",
+           "JSBSimSession", "JSBSimTrim", "JSBSimTrimError", "open_session", "trimmed"]
