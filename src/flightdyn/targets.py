@@ -20,7 +20,7 @@ class Target:
     """What a TARGET argument named: an aircraft (catalogue or file) or a bare model."""
 
     label: str
-    kind: str  # 'catalogue', 'aircraft-file', 'matrix-file', 'geometry-file', 'geometry'
+    kind: str  # 'catalogue', 'aircraft-file', 'matrix-file', 'geometry-file', 'geometry', 'jsbsim'
     aircraft: Aircraft | None = None
     model: StateSpace | None = None
     models: dict = field(default_factory=dict)
@@ -29,6 +29,8 @@ class Target:
     method: str | None = None
     #: the :class:`flightdyn.estimation.GeometryEstimate` when the derivatives were estimated
     estimate: object | None = None
+    #: the :class:`flightdyn.jsbsim.linearize.JSBSimLinearization` of a JSBSim aircraft
+    linearization: object | None = None
 
     def __repr__(self) -> str:
         models = ", ".join(f"{k} {m.states}" for k, m in self.models.items())
@@ -48,8 +50,29 @@ def _from_estimate(est, label: str, kind: str, model_options) -> Target:
                   method=est.method, estimate=est)
 
 
+def _from_jsbsim(target: str, jsbsim, method, model_options) -> Target:
+    """A JSBSim aircraft (``jsbsim:NAME``, folder or XML file) trimmed and linearised at
+    the condition of ``jsbsim`` (:class:`flightdyn.jsbsim.target.JSBSimOptions`)."""
+    if jsbsim is None:
+        raise InputError("a JSBSim aircraft needs its flight condition: give --altitude and "
+                         "--speed (e.g. --altitude '40000 ft' --speed '0.8 mach'); "
+                         "--weight, --condition and --bare-airframe are optional",
+                         field="TARGET")
+    if method not in (None, "published"):
+        raise InputError("--derivatives does not apply to a JSBSim aircraft: its models come "
+                         "from linearising JSBSim's FDM")
+    from .jsbsim.target import load as load_jsbsim
+    from .linear.builder import to_beta_form
+    lin = load_jsbsim(target, jsbsim)
+    models = dict(lin.models)
+    if model_options.get("state") == "beta":
+        models["lateral"] = to_beta_form(models["lateral"])
+    return Target(label=lin.trim.aircraft, kind="jsbsim", models=models, method="jsbsim",
+                  linearization=lin)
+
+
 def load_target(target: str, *, axis: str | None = None, method: str | None = None,
-                **model_options) -> Target:
+                jsbsim=None, **model_options) -> Target:
     """Resolve ``target`` and build its models.
 
     Parameters
@@ -66,9 +89,14 @@ def load_target(target: str, *, axis: str | None = None, method: str | None = No
         geometry, course chapter 5; longitudinal only) or ``'datcom'`` (DATCOM methods,
         course chapters 6-7; longitudinal and lateral). Default: published for aircraft, first-principles
         for a geometry file.
+    jsbsim : flightdyn.jsbsim.target.JSBSimOptions, optional
+        For a JSBSim aircraft (``jsbsim:NAME``, a JSBSim aircraft folder or XML file):
+        the flight condition, ``bare_airframe`` and the linearisation route (required for
+        such a target, refused for any other).
     model_options
         Passed to :meth:`Aircraft.models` (``pitch_gravity``, ``kinematics``,
-        ``state``, ``heading``).
+        ``state``, ``heading``); for a JSBSim aircraft only ``state`` applies (the
+        kinematics are the FDM's Euler angles, the pitch gravity the FDM's own).
 
     Returns
     -------
@@ -80,6 +108,13 @@ def load_target(target: str, *, axis: str | None = None, method: str | None = No
     if method is not None and method not in METHODS:
         raise InputError(f"unknown method '{method}'; valid: catalogue (or published), "
                          "first-principles, datcom", field="--derivatives")
+    from .jsbsim.paths import is_jsbsim_target
+    if is_jsbsim_target(target):
+        return _from_jsbsim(target, jsbsim, method, model_options)
+    if jsbsim is not None:
+        raise InputError("--altitude, --speed, --weight, --condition, --bare-airframe and "
+                         "--linearisation apply to JSBSim aircraft (jsbsim:NAME, a JSBSim "
+                         f"folder or XML file) only; {target} is not one", field="TARGET")
     p = Path(target)
     suffix = p.suffix.lower()
     if method not in (None, "published") and suffix != ".toml":

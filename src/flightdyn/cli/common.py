@@ -359,10 +359,23 @@ def cli_name(kind: str, value: str | None) -> str | None:
     return back.get(value, value)
 
 
+#: Where :func:`flightdyn.cli.jsbsim.jsbsim_options` leaves a JSBSim TARGET's parsed flags
+#: (root context ``meta``); :func:`_load` passes them to the library.
+META_KEY = "flightdyn.jsbsim"
+
+
+def _jsbsim_options():
+    ctx = click.get_current_context(silent=True)
+    return None if ctx is None else ctx.find_root().meta.get(META_KEY)
+
+
 def _load(target: str, axis: str | None = None, **opts):
     from .. import catalog
     from ..targets import load_target
     note_input(target)
+    jsb = _jsbsim_options()
+    if jsb is not None:
+        opts["jsbsim"] = jsb
     axis = _LIBRARY_NAMES["axis"].get(axis, axis)
     if opts.get("method") is not None:
         opts["method"] = _LIBRARY_NAMES["method"].get(opts["method"], opts["method"])
@@ -396,6 +409,13 @@ def _method_line(tgt) -> str | None:
         return ("derivatives: estimated from the geometry by the first-principles method "
                 "(course chapter 5, quasi-steady; longitudinal only) -- "
                 "'flightdyn derivatives' shows each input's origin")
+    if tgt.method == "jsbsim" and tgt.linearization is not None:
+        lin = tgt.linearization
+        c = lin.coupling
+        return (f"models: JSBSim's FDM trimmed by JSBSim and linearised ({lin.method}); FCS "
+                f"{lin.fcs}; decoupled forms neglect coupling blocks of relative size "
+                f"A lon<-lat {c['A_lon_lat']:.2g}, lat<-lon {c['A_lat_lon']:.2g}, B "
+                f"{max(c['B_lon_lat'], c['B_lat_lon']):.2g} ('flightdyn trim' shows JSBSim's trim)")
     if tgt.method == "datcom":
         return ("derivatives: estimated from the geometry by DATCOM methods (course chapters "
                 "6-7) -- 'flightdyn derivatives --derivatives datcom' shows each one's method")

@@ -7,6 +7,7 @@ from __future__ import annotations
 import click
 
 from .common import bold_head, check_finite, cli_name, styled, write_output
+from .jsbsim import jsbsim_options
 from .flags import (Number, TIME_S, axis_option, class_and_category, class_category_options,
                     derivatives_option, renamed)
 
@@ -78,6 +79,7 @@ def _print_report(report, title: str) -> None:
 
 @click.command("handling")
 @click.argument("target")
+@jsbsim_options
 @class_category_options
 @click.option("--spec", "specification", type=click.Choice(["mil-f-8785c", "mil-std-1797a"],
               case_sensitive=False), default="mil-f-8785c", show_default=True,
@@ -122,6 +124,7 @@ COMMANDS.append(handling_cmd)
 
 @click.command("tf")
 @click.argument("target")
+@jsbsim_options
 @click.option("--from", "input_name", metavar="INPUT", default=None,
               help="Input (required): eta, tau, xi, zeta ...")
 @click.option("--to", "output_name", metavar="OUTPUT", default=None,
@@ -198,6 +201,7 @@ COMMANDS.append(tf_cmd)
 
 @click.command("sas")
 @click.argument("target")
+@jsbsim_options
 @click.option("--loop", type=click.Choice(["pitch-damper", "yaw-damper", "roll-damper",
                                            "alpha-feedback", "nz-feedback"]), required=True,
               help="Augmentation loop.")

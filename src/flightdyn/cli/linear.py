@@ -20,6 +20,7 @@ from .common import (UsageProblem, _console, _fail, _fmt, _json_out, _load, _met
                      _target_models, bold_head, check_finite, check_output,
                      json_text, styled, write_output,
                      write_text_output)
+from .jsbsim import jsbsim_options
 from .flags import derivatives_option, model_format, model_options
 from .response import response
 from ..errors import FlightdynError, InputError
@@ -65,6 +66,7 @@ def _modes_document(tgt, shape_reference: str | None = None, modal: bool = False
 
 @click.command()
 @click.argument("target")
+@jsbsim_options
 @model_options
 @derivatives_option()
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON document.")
@@ -236,6 +238,7 @@ def _print_modes(tgt, doc) -> None:
 
 @click.command()
 @click.argument("target")
+@jsbsim_options
 @model_options
 @derivatives_option()
 @click.option("--json", "as_json", is_flag=True,

@@ -18,6 +18,7 @@ from ..errors import FlightdynError
 from ..integrators import LINEAR
 from .common import (UsageProblem, _console, _fail, _json_out, _target_models, bold_head,
                      check_finite, check_output, fail_option, styled, write_output)
+from .jsbsim import jsbsim_options
 from .flags import bare_angle, derivatives_option, integrator_option, model_options
 from .output import progress_callback
 
@@ -105,6 +106,7 @@ def _zoom_path(plot: str) -> str:
 
 @click.command()
 @click.argument("target")
+@jsbsim_options
 @click.option("--input", "inputs", multiple=True, metavar="NAME[=AMPLITUDE]",
               help="Input, repeatable: eta, tau, xi, zeta (or elevator/de, throttle/dt, "
                    "aileron/da, rudder/dr; u1... for a generic .m model), optionally with its "

@@ -374,7 +374,8 @@ def linearize(session: JSBSimSession, *, method: str = "central",
     label = f"{trim.aircraft} (JSBSim, {_where(trim)})"
     V0 = trim.airspeed
     meta = {"U_e": float(x0[0]), "W_e": float(x0[2]), "theta_e": float(x0[7]),
-            "source": f"JSBSim {method} linearisation", "fcs": fcs}
+            "source": f"JSBSim {method} linearisation", "fcs": fcs,
+            "gravity": session.get("accelerations/gravity-ft_sec2") * FT}
     iu = tuple(units)
     coupled = StateSpace(A, B, BODY_STATES, INPUTS, Axis.MODEL, input_units=iu, name=label,
                          airspeed=V0, meta=dict(meta))
