@@ -27,7 +27,9 @@ Two routes, which must agree (tests/test_jsbsim_linearize.py):
 
 Inputs in flightdyn's units: each control surface column per radian of the surface
 (``fcs/elevator-pos-rad``, ``fcs/left-aileron-pos-rad``, ``fcs/rudder-pos-rad``, dividing by
-d(position)/d(command) of the same perturbation), the throttle per newton of total thrust
+d(position)/d(command) of the same perturbation; where an actuator's lag holds the surface
+in a static evaluation, as the c172x's elevator, the surface property itself is perturbed
+with the FCS model switched off), the throttle per newton of total thrust
 (dividing by d(sum of ``propulsion/engine[i]/thrust-lbs``)/d(command)); a surface whose
 position the command does not move statically keeps the normalised command (unit '-').
 
@@ -83,6 +85,13 @@ _ACCEL = ("accelerations/udot-ft_sec2", "accelerations/vdot-ft_sec2",
 _COMMANDS = {"eta": ("fcs/elevator-cmd-norm", "fcs/elevator-pos-rad"),
              "xi": ("fcs/aileron-cmd-norm", "fcs/left-aileron-pos-rad"),
              "zeta": ("fcs/rudder-cmd-norm", "fcs/rudder-pos-rad")}
+
+
+#: Control steps [normalised command]: larger than the round-off optimum, so that an
+#: actuator's hysteresis band (the c172x's ailerons and elevator: 0.005 rad, c172x.xml)
+#: is crossed; the columns are divided by the surface's own measured motion, so the band
+#: does not bias them.
+_CONTROL_STEP = {"eta": 0.05, "xi": 0.05, "zeta": 0.05, "tau": 0.01}
 
 
 @dataclass(frozen=True)
@@ -207,14 +216,43 @@ def _central(session: JSBSimSession) -> tuple[np.ndarray, np.ndarray, dict, dict
             B = np.zeros((9, 4))
             gains = {}
             for j, k in enumerate(INPUTS):
-                h = eps3
+                h = _CONTROL_STEP[k]
                 fp, op = ev(ev.x0, {k: h})
                 fm, om = ev(ev.x0, {k: -h})
                 B[:, j] = (fp - fm) / (2 * h)
                 gains[k] = float((op.get(k, 0.0) - om.get(k, 0.0)) / (2 * h))
+            direct = [k for k in INPUTS[:3] if abs(gains[k]) < 1e-6]
+            for k in direct:  # an actuator lag holds the surface: move the surface itself
+                col = _surface_column(session, ev, _COMMANDS[k][1])
+                if col is not None:
+                    B[:, INPUTS.index(k)] = col
+                    gains[k] = 1.0  # the column is already per radian
         finally:
             ev.restore()
     return A, B, gains, K
+
+
+def _surface_column(session: JSBSimSession, ev: _Evaluator, prop: str) -> np.ndarray | None:
+    """d f/d(surface) [per rad] with the FCS model switched off for the evaluation
+    (``simulation/models/FGFCS/enabled``), the surface property ``prop`` itself perturbed
+    by +-0.01 rad; None when the aerodynamics do not read ``prop`` directly."""
+    if not (session.has(prop) and session.has("simulation/models/FGFCS/enabled")):
+        return None
+    ev(ev.x0, {})
+    p0 = session.get(prop)
+    out = []
+    session.set("simulation/models/FGFCS/enabled", 0.0)
+    try:
+        for d in (0.01, -0.01):
+            session.set(prop, p0 + d)
+            session.fdm.run_ic()
+            acc = np.array([session.get(a) for a in _ACCEL]) * _TO_SI[:6]
+            out.append(np.concatenate([acc, np.zeros(3)]))
+    finally:
+        session.set(prop, p0)
+        session.set("simulation/models/FGFCS/enabled", 1.0)
+    col = (out[0] - out[1]) / 0.02
+    return col if np.any(np.abs(col) > 1e-9) else None
 
 
 # --- JSBSim's FGLinearization ----------------------------------------------------------
@@ -353,8 +391,11 @@ def linearize(session: JSBSimSession, *, method: str = "central",
             units.append("N" if k == "tau" else "rad")
         else:
             units.append("-")
-            notes.append(f"{k}: the command does not move its surface statically, so its column "
-                         "is per unit of JSBSim's normalised command")
+            what = "thrust" if k == "tau" else "surface"
+            notes.append(f"{k}: the command does not change its {what} within one evaluation "
+                         "(e.g. a propeller's thrust follows its rpm, which is not a state of "
+                         "Cook's set: --linearisation jsbsim eliminates it as quasi-steady), so "
+                         "its column is per unit of JSBSim's normalised command")
     fcs = "in the loop (the model as its authors wrote it)"
     if bare_airframe:
         A, opened, not_opened = _open_loops(A, B, K, units)
@@ -366,6 +407,14 @@ def linearize(session: JSBSimSession, *, method: str = "central",
     notes.append("FCS " + fcs + ". Its static paths act on every perturbation; its dynamic "
                  "elements (filters, integrators, actuators) are not states and enter with "
                  "their initial-value gain (JSBSim initialises them to their input)")
+    # heading does not enter the dynamics (flat-Earth Cook forms); what JSBSim's rotating,
+    # round Earth puts in the psi column is dropped, and its size stated
+    ipsi = BODY_STATES.index("psi")
+    dropped = float(np.max(np.abs(A[:, ipsi])))
+    A[:, ipsi] = 0.0
+    if dropped > 0:
+        notes.append(f"psi column set to zero (heading does not enter Cook's equations); "
+                     f"JSBSim's rotating Earth put at most {dropped:.2g} there")
     coupling = _coupling(A, B, x0)
     if coupling["largest"] > 1e-3:
         notes.append(f"the longitudinal and lateral motions are coupled at this trim (largest "

@@ -381,6 +381,9 @@ def open_session(target: str | JSBSimAircraft) -> JSBSimSession:
     with quiet() as out:
         fdm = jsbsim.FGFDMExec(str(ac.root))
         fdm.set_debug_level(0)
+        fdm.disable_output()  # an aircraft's <output> directives would write files:
+        scratch = tempfile.TemporaryDirectory(prefix="flightdyn-jsbsim-")
+        fdm.set_output_path(scratch.name)  # JSBSim still opens them at run_ic: in scratch
         try:
             if ac.xml == ac.root / "aircraft" / ac.name / f"{ac.name}.xml":
                 ok = fdm.load_model(ac.name)
@@ -392,11 +395,16 @@ def open_session(target: str | JSBSimAircraft) -> JSBSimSession:
             ok, reason = False, str(exc)
         else:
             reason = ""
+    if ok:  # an aircraft's <output> directives would write files: off, model and all
+        fdm.disable_output()
+        fdm.set_property_value("simulation/models/FGOutput/enabled", 0.0)
     if not ok:
         raise InputError(f"JSBSim could not load the aircraft {ac.label}: "
                          f"{reason or _last_lines(out.text) or 'no reason given'}",
                          file=str(ac.xml))
-    return JSBSimSession(ac, fdm)
+    session = JSBSimSession(ac, fdm)
+    session._scratch = scratch  # removed with the session
+    return session
 
 
 def trimmed(target: str | JSBSimAircraft, condition: JSBSimCondition, *,
