@@ -115,6 +115,9 @@ class JSBSimLinearization:
     fcs: str
     notes: tuple[str, ...] = ()
     x0: tuple[float, ...] = field(default=())
+    #: the FDM's mass, inertia (body axes), reference geometry (XML ``<metrics>``: wing area,
+    #: span, mean chord), density and gravity at the trim, in SI (:func:`_reference`)
+    reference: dict = field(default_factory=dict)
 
     @property
     def models(self) -> dict[str, StateSpace]:
@@ -443,7 +446,28 @@ def linearize(session: JSBSimSession, *, method: str = "central",
     gain_doc["units"] = {"eta": "rad", "xi": "rad", "zeta": "rad", "tau": "N",
                          "per": "unit of JSBSim's normalised command"}
     return JSBSimLinearization(trim, method, coupled, lon, lat, coupling, gain_doc, fcs,
-                               tuple(notes), tuple(float(v) for v in x0))
+                               tuple(notes), tuple(float(v) for v in x0), _reference(session))
+
+
+def _reference(session: JSBSimSession) -> dict:
+    """Mass [kg], inertia [kg m^2] with Ixz = -J[0, 2] of JSBSim's inertia tensor (the
+    product of inertia of Cook's Ix p' - Ixz r' = L), S [m^2], b, c [m] of the XML metrics,
+    density [kg/m^3] and gravity [m/s^2] at the trim."""
+    import warnings  # noqa: PLC0415
+    from ..units import SLUG
+    with warnings.catch_warnings():  # jsbsim returns a numpy.matrix
+        warnings.simplefilter("ignore", PendingDeprecationWarning)
+        J = np.array(session.fdm.get_mass_balance().get_J(), dtype=float) * SLUG * FT ** 2
+    return {"mass": session.get("inertia/mass-slugs") * SLUG, "Ix": float(J[0, 0]),
+            "Iy": float(J[1, 1]), "Iz": float(J[2, 2]), "Ixz": float(-J[0, 2]),
+            "S": session.get("metrics/Sw-sqft") * FT ** 2, "b": session.get("metrics/bw-ft") * FT,
+            "c": session.get("metrics/cbarw-ft") * FT,
+            "density": session.get("atmosphere/rho-slugs_ft3") * SLUG / FT ** 3,
+            "speed_of_sound": session.get("atmosphere/a-fps") * FT,
+            "gravity": session.get("accelerations/gravity-ft_sec2") * FT,
+            "units": {"mass": "kg", "Ix": "kg m^2", "Iy": "kg m^2", "Iz": "kg m^2",
+                      "Ixz": "kg m^2", "S": "m^2", "b": "m", "c": "m", "density": "kg/m^3",
+                      "speed_of_sound": "m/s", "gravity": "m/s^2"}}
 
 
 def _where(trim: JSBSimTrim) -> str:
