@@ -58,6 +58,7 @@ def cli(ctx: click.Context, max_memory: str | None, max_steps: str | None) -> No
 # --- commands defined in their own modules -----------------------------------------------------
 
 def _register_extensions() -> None:
+    from .compare import COMMANDS as _compare_commands
     from .demo import COMMANDS as _demo_commands
     from .geometry import COMMANDS as _geometry_commands
     from .handling import COMMANDS as _handling_commands
@@ -66,7 +67,7 @@ def _register_extensions() -> None:
     from .rotor import rotor as _rotor
     cli.add_command(_rotor)
     for cmd in (_linear_commands + _nonlinear_commands + _geometry_commands
-                + _handling_commands + _demo_commands):
+                + _handling_commands + _demo_commands + _compare_commands):
         cli.add_command(cmd)
     add_output_options(cli)  # --plain and --quiet on the root and on every command
 

@@ -415,7 +415,7 @@ def _method_line(tgt) -> str | None:
         return (f"models: JSBSim's FDM trimmed by JSBSim and linearised ({lin.method}); FCS "
                 f"{lin.fcs}; decoupled forms neglect coupling blocks of relative size "
                 f"A lon<-lat {c['A_lon_lat']:.2g}, lat<-lon {c['A_lat_lon']:.2g}, B "
-                f"{max(c['B_lon_lat'], c['B_lat_lon']):.2g} ('flightdyn trim' shows JSBSim's trim)")
+                f"{max(c['B_lon_lat'], c['B_lat_lon']):.2g} ('flightdyn derivatives TARGET --json' shows the trim)")
     if tgt.method == "datcom":
         return ("derivatives: estimated from the geometry by DATCOM methods (course chapters "
                 "6-7) -- 'flightdyn derivatives --derivatives datcom' shows each one's method")
