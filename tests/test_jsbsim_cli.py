@@ -2,27 +2,16 @@
 
 import json
 import os
-import shutil
 import subprocess
-import sys
-from pathlib import Path
 
 import pytest
+
+from test_cli import _exe  # the installed command, found as tests/test_cli.py finds it
 
 jsbsim = pytest.importorskip("jsbsim", reason="the jsbsim package is not installed "
                              "(pip install 'flightdyn[jsbsim]'); CI installs it")
 
 FC9 = ("--altitude", "40000 ft", "--speed", "0.8 mach")
-
-
-def _exe() -> str:
-    cand = Path(sys.executable).parent / "flightdyn"
-    if cand.exists():
-        return str(cand)
-    found = shutil.which("flightdyn")
-    if not found:
-        pytest.skip("the flightdyn command is not installed")
-    return found
 
 
 def run(*args):

@@ -1,6 +1,7 @@
 """``flightdyn compare A B``: two aircraft models side by side (modes, derivatives) and the
 model differences behind their differences (:func:`flightdyn.jsbsim.compare.compare`).
 The JSBSim flags (--altitude, --speed, ...) apply to whichever TARGET is a JSBSim aircraft.
+Also the JSBSim branch of ``derivatives`` (:func:`jsbsim_derivatives`).
 """
 
 from __future__ import annotations
@@ -24,21 +25,51 @@ def _load_one(target: str, values: dict, any_jsbsim: bool):
     return _load(target)
 
 
+def _emit(make_doc, as_json: bool, printer) -> None:
+    """One document from ``make_doc()`` (a library error: one paragraph), checked finite,
+    as JSON or through ``printer``."""
+    try:
+        doc = make_doc()
+    except (FlightdynError, ValueError) as exc:
+        _fail(exc)
+    check_finite(doc)
+    if as_json:
+        _json_out(doc)
+    else:
+        printer(doc)
+
+
 def _compare(first, second, values, as_json) -> None:
     from ..jsbsim.compare import compare
     from ..jsbsim.paths import is_jsbsim_target
     any_jsbsim = is_jsbsim_target(first) or is_jsbsim_target(second)
     a = _load_one(first, values, any_jsbsim)
     b = _load_one(second, values, any_jsbsim)
-    try:
-        doc = compare(a, b).to_dict()
-    except (FlightdynError, ValueError) as exc:
-        _fail(exc)
-    check_finite(doc)
-    if as_json:
-        _json_out(doc)
-        return
-    _print(doc)
+    _emit(lambda: compare(a, b).to_dict(), as_json, _print)
+
+
+def jsbsim_derivatives(target: str, as_json: bool) -> None:
+    """``derivatives jsbsim:NAME``: recovered from the linearisation, both forms."""
+    from ..jsbsim.derivatives import derivatives_document
+    tgt = _load(target)
+    _emit(lambda: derivatives_document(tgt.linearization), as_json, _print_derivatives)
+
+
+def _print_derivatives(doc) -> None:
+    from rich.table import Table
+    con = _console()
+    con.print(bold_head(doc["aircraft"]) + f": derivatives from the {doc['source']}; "
+              f"{doc['axes']} axes")
+    for n in doc["notes"]:
+        con.print(f"note: {n}")
+    dim, nd = doc["dimensional"], doc["normalised"]
+    for axis in ("longitudinal", "lateral"):
+        t = Table(title=f"{axis} derivatives (body axes)")
+        for col in ("derivative", "dimensional", "unit", "normalised (Cook)"):
+            t.add_column(col)
+        for k, v in dim[axis].items():
+            t.add_row(k, _fmt(v, ".5g"), dim["units"].get(k, ""), _fmt(nd[axis][k], ".5g"))
+        con.print(t)
 
 
 def _print(doc) -> None:

@@ -17,7 +17,7 @@ from ..formatting import FIELD_UNITS
 from .jsbsim import jsbsim_options
 from .flags import derivatives_option
 from .output import quantity_table
-from .common import (UsageProblem, _console, _fail, _fmt, _jsbsim_options, _json_out, _load,
+from .common import (UsageProblem, _console, _fail, _fmt, _jsbsim_options, _json_out,
                      bold_head, check_finite, note_input, option_value, styled, write_output)
 
 COMMANDS: list[click.Command] = []
@@ -250,7 +250,8 @@ def derivatives_cmd(file, deriv_method, breakdown, case, mach_index, cd0, cl, as
         if deriv_method or breakdown or case or cd0 is not None or cl is not None:
             raise UsageProblem("--derivatives, --breakdown, --case, --cd0 and --cl do not "
                                "apply to a JSBSim aircraft")
-        return _jsbsim_derivatives(file, as_json)
+        from .compare import jsbsim_derivatives
+        return jsbsim_derivatives(file, as_json)
     from ..io.estimate_file import load_estimate
     method = deriv_method or "first-principles"
     deck = _deck_text(file)
@@ -332,34 +333,6 @@ def derivatives_cmd(file, deriv_method, breakdown, case, mach_index, cd0, cl, as
               f"{doc['static_margin']:.4f} at h = {doc['cg']:.4f}"
               + (f" (from M_w: {doc['static_margin_from_M_w']:.4f})"
                  if doc["static_margin_from_M_w"] is not None else ""))
-
-
-def _jsbsim_derivatives(target: str, as_json: bool) -> None:
-    """``derivatives jsbsim:NAME``: recovered from the linearisation, both forms."""
-    from rich.table import Table
-    from ..jsbsim.derivatives import derivatives_document
-    tgt = _load(target)
-    try:
-        doc = derivatives_document(tgt.linearization)
-    except (FlightdynError, ValueError) as exc:
-        _fail(exc)
-    check_finite(doc)
-    if as_json:
-        _json_out(doc)
-        return
-    con = _console()
-    con.print(bold_head(doc["aircraft"]) + f": derivatives from the {doc['source']}; "
-              f"{doc['axes']} axes")
-    for n in doc["notes"]:
-        con.print(f"note: {n}")
-    dim, nd = doc["dimensional"], doc["normalised"]
-    for axis in ("longitudinal", "lateral"):
-        t = Table(title=f"{axis} derivatives (body axes)")
-        for col in ("derivative", "dimensional", "unit", "normalised (Cook)"):
-            t.add_column(col)
-        for k, v in dim[axis].items():
-            t.add_row(k, _fmt(v, ".5g"), dim["units"].get(k, ""), _fmt(nd[axis][k], ".5g"))
-        con.print(t)
 
 
 COMMANDS += [geometry_cmd, stability_cmd, derivatives_cmd]
