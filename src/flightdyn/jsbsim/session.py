@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 
 from ..errors import FlightdynError, InputError
 from ..units import FT, LBF, SLUG
+from ..validation import check
 from .paths import JSBSimAircraft, locate, require_jsbsim
 
 __all__ = ["JSBSimCondition", "JSBSimTrim", "JSBSimSession", "JSBSimTrimError", "quiet",
@@ -113,26 +114,21 @@ class JSBSimCondition:
         if (self.airspeed is None) == (self.mach is None):
             raise InputError("give the true airspeed or the Mach number (one of them)",
                              field="speed")
-        if self.airspeed is not None and not (0 < self.airspeed < 3000):
-            raise InputError(f"true airspeed must be in (0, 3000) m/s, got {self.airspeed!r}",
-                             field="speed")
-        if self.mach is not None and not (0 < self.mach < 10):
-            raise InputError(f"Mach number must be in (0, 10), got {self.mach!r}",
-                             field="speed")
-        if not (-500 <= self.altitude <= 30000):
-            raise InputError(f"altitude must be in [-500, 30000] m, got {self.altitude!r}",
-                             field="altitude")
-        if abs(self.gamma) > math.radians(30):
-            raise InputError(f"flight-path angle must be within +-30 deg, got "
-                             f"{math.degrees(self.gamma):.4g} deg", field="condition")
+        # the ranges of flightdyn.validation.RANGES, one source for every input quantity
+        object.__setattr__(self, "altitude", check("altitude", self.altitude, field="altitude"))
+        if self.airspeed is not None:
+            object.__setattr__(self, "airspeed", check("airspeed", self.airspeed, field="speed"))
+        if self.mach is not None:
+            object.__setattr__(self, "mach", check("mach", self.mach, field="speed"))
+        object.__setattr__(self, "gamma", check("flight_path_angle", self.gamma,
+                                                field="condition"))
+        if self.weight is not None:
+            object.__setattr__(self, "weight", check("weight", self.weight, field="weight"))
         if abs(self.bank) >= math.radians(80):
             raise InputError(f"bank must be within +-80 deg, got "
                              f"{math.degrees(self.bank):.4g} deg", field="condition")
         if self.weight is not None and self.fuel is not None:
             raise InputError("give the weight or the fuel fraction, not both", field="weight")
-        if self.weight is not None and not self.weight > 0:
-            raise InputError(f"weight must be positive [N], got {self.weight!r}",
-                             field="weight")
         if self.fuel is not None and not (0 <= self.fuel <= 5):
             raise InputError(f"fuel fraction must be in [0, 5], got {self.fuel!r}",
                              field="fuel")
