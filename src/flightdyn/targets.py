@@ -54,10 +54,13 @@ def _from_jsbsim(target: str, jsbsim, method, model_options) -> Target:
     """A JSBSim aircraft (``jsbsim:NAME``, folder or XML file) trimmed and linearised at
     the condition of ``jsbsim`` (:class:`flightdyn.jsbsim.target.JSBSimOptions`)."""
     if jsbsim is None:
-        raise InputError("a JSBSim aircraft needs its flight condition: give --altitude and "
-                         "--speed (e.g. --altitude '40000 ft' --speed '0.8 mach'); "
-                         "--weight, --condition and --bare-airframe are optional",
-                         field="TARGET")
+        raise InputError("a JSBSim aircraft is trimmed and linearised by JSBSim at a flight "
+                         "condition: the linear commands (modes, model, response, tf, "
+                         "handling, sas, derivatives, compare) take it with --altitude and "
+                         "--speed (e.g. --altitude '40000 ft' --speed '0.8 mach'; in Python "
+                         "load_target(..., jsbsim=JSBSimOptions(JSBSimCondition(...)))); trim, "
+                         "linearize and simulate fly flightdyn's own 6-DOF, which needs the "
+                         "aircraft's aerodynamics as tables (docs/jsbsim.md)")
     if method not in (None, "published"):
         raise InputError("--derivatives does not apply to a JSBSim aircraft: its models come "
                          "from linearising JSBSim's FDM")
