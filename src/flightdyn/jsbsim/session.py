@@ -211,7 +211,6 @@ class JSBSimSession:
         self.fdm = fdm
         self.trim_result: JSBSimTrim | None = None
         self.condition: JSBSimCondition | None = None
-        self.opened: tuple[str, ...] = ()  # FCS properties held by bare_airframe
 
     def __repr__(self) -> str:
         return f"JSBSimSession({self.aircraft.label!r})"
