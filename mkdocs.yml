@@ -73,6 +73,7 @@ nav:
       - Batch simulation: how-to/batch-simulation.md
       - A one-page HTML report of an aircraft: report.md
       - Sweep the flight envelope: sweep.md
+      - Use a JSBSim aircraft: jsbsim.md
   - Reference:
       - Python API: reference/api.md
       - Python API in a notebook: python-api.md

@@ -14,10 +14,11 @@ import click
 
 from ..errors import FlightdynError, InputError
 from ..formatting import FIELD_UNITS
+from .jsbsim import jsbsim_options
 from .flags import derivatives_option
 from .output import quantity_table
-from .common import (UsageProblem, _console, _fail, _fmt, _json_out, bold_head,
-                     check_finite, note_input, option_value, styled, write_output)
+from .common import (UsageProblem, _console, _fail, _fmt, _jsbsim_options, _json_out,
+                     bold_head, check_finite, note_input, option_value, styled, write_output)
 
 COMMANDS: list[click.Command] = []
 
@@ -219,6 +220,7 @@ def _datcom_document(res, breakdown: bool) -> dict:
 
 @click.command("derivatives")
 @click.argument("file")
+@jsbsim_options
 @derivatives_option(("first-principles", "datcom"),
                     help="How to estimate them (default first-principles): "
                          "first-principles, the quasi-steady expressions of course chapter 5 "
@@ -241,7 +243,15 @@ def _datcom_document(res, breakdown: bool) -> dict:
 def derivatives_cmd(file, deriv_method, breakdown, case, mach_index, cd0, cl, as_json) -> None:
     """Estimate the derivative set of FILE (a geometry file with [condition], [mass] and
     [aero], a shipped geometry: navion, or -- with --derivatives datcom -- a Digital DATCOM
-    for005 input deck) and show where every number came from."""
+    for005 input deck) and show where every number came from. A JSBSim aircraft
+    (jsbsim:NAME, with --altitude and --speed) gives the derivatives recovered from its
+    linearisation."""
+    if _jsbsim_options() is not None:
+        if deriv_method or breakdown or case or cd0 is not None or cl is not None:
+            raise UsageProblem("--derivatives, --breakdown, --case, --cd0 and --cl do not "
+                               "apply to a JSBSim aircraft")
+        from .compare import jsbsim_derivatives
+        return jsbsim_derivatives(file, as_json)
     from ..io.estimate_file import load_estimate
     method = deriv_method or "first-principles"
     deck = _deck_text(file)
