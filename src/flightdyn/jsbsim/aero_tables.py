@@ -18,8 +18,10 @@ FGMassBalance, FGAerodynamics, FGPropulsion of its source):
 * The total mass is the empty weight at the ``CG`` location plus the point masses and the
   fuel tanks' contents; the tensor about the total cg adds each of them (the empty mass
   too) as a point mass by the parallel-axis theorem (FGMassBalance::Run, GetPointmassInertia).
-  Not read: a point mass's or tank's own inertia (``<form>``, a tank's radius), stated in
-  :attr:`MassBalance.notes`.
+  A tank with a ``<radius>`` adds (2/5) m r^2 about each axis (a sphere of fuel; JSBSim's
+  FGTank inertia, which the tests check against JSBSim's ``inertia/*`` properties for the
+  c172x). Not read: a point mass's own inertia (``<form>``), a tank's length or solid-fuel
+  grain, stated in :attr:`MassBalance.notes`.
 * Aerodynamics: each ``<axis>`` sums its functions; the axes are LIFT/DRAG/SIDE (wind
   axes), X/Y/Z (body) or AXIAL/SIDE/NORMAL (body, X = -AXIAL, Z = -NORMAL), with the
   moments ROLL/PITCH/YAW in body axes about the aerodynamic reference point ``AERORP``
@@ -215,16 +217,21 @@ def _read_mass(el: XmlElement, tanks: list[XmlElement]) -> MassBalance:
         if pm.find("form") is not None:
             notes.append(f"point mass {pm.get('name', '')!r}: its own inertia (<form>) is not "
                          "read")
+    J = _inertia_xml(el)
     for t in tanks:
         cont, loc = t.find("contents"), t.find("location")
         if cont is None or loc is None:
             continue
-        points.append((_si(cont, "LBS"), _location(loc)))
+        mt = _si(cont, "LBS")
+        points.append((mt, _location(loc)))
         if t.find("radius") is not None:
-            notes.append("tanks are point masses (their own inertia from <radius> is not read)")
+            # a tank with a radius is a sphere: (2/5) m r^2 about every axis
+            J = J + 0.4 * mt * _si(t.find("radius"), "IN") ** 2 * np.eye(3)
+            if t.find("length") is not None or t.find("grain_config") is not None:
+                notes.append("a tank's <length> or <grain_config> is not read (sphere of its "
+                             "radius)")
     m = sum(p[0] for p in points)
     cg = sum(p[0] * p[1] for p in points) / m
-    J = _inertia_xml(el)
     for mi, r in points:
         J = J + _point_inertia(mi, structural_to_body(r, cg))
     return MassBalance(float(m), _floats(cg), tuple(_floats(row) for row in J), float(empty), tuple(dict.fromkeys(notes)))

@@ -139,14 +139,17 @@ class TableAero:
         known = set(STATE_PROPERTIES) | set(aero.functions) | set(self.held)
         known |= {p for props in CONTROL_PROPERTIES.values() for p, _ in props}
         known |= {"fcs/mag-elevator-pos-rad", "fcs/elevator-pos-deg", "fcs/rudder-pos-deg"}
-        for name, fs in aero.axes.items():
+        missing: dict[str, Function] = {}
+        for fs in aero.axes.values():
             for f in fs:
-                missing = sorted(_uses(f, aero.functions) - known)
-                if missing:
-                    raise InputError(
-                        f"axis {name}: function {f.name!r} reads {', '.join(missing)}, which "
-                        "flightdyn neither computes from the state nor sets from a control; "
-                        "give their values in 'held'", file=f.file, line=f.line)
+                for prop in sorted(_uses(f, aero.functions) - known):
+                    missing.setdefault(prop, f)
+        if missing:
+            first = next(iter(missing.values()))
+            raise InputError(
+                f"the aerodynamics read {', '.join(sorted(missing))}, which flightdyn neither "
+                "computes from the state nor sets from a control; give their values in 'held' "
+                f"(first use: function {first.name!r})", file=first.file, line=first.line)
         for fn in aero.functions.values():
             if ALPHADOT in _uses(fn, aero.functions) and _nonlinear_in(fn.node, ALPHADOT):
                 raise InputError(f"function {fn.name!r} is not linear in {ALPHADOT} (a table, "
