@@ -33,13 +33,7 @@ from ..errors import InputError
 from ..units import FT, LBF, SLUG
 from .aero_tables import Airframe, read_airframe, structural_to_body
 from .paths import JSBSimAircraft
-from .table_model import (
-    CONTROL_PROPERTIES,
-    STATE_PROPERTIES,
-    TableAero,
-    _uses,
-    rho_slug_ft3,
-)
+from .table_model import CONTROL_PROPERTIES, SLUG_FT3, STATE_PROPERTIES, TableAero, properties_used
 
 __all__ = ["OperatingPoint", "held_properties", "operating_point", "table_aircraft"]
 
@@ -88,7 +82,7 @@ def held_properties(airframe: Airframe) -> tuple[str, ...]:
     used: set[str] = set()
     for fs in aero.axes.values():
         for f in fs:
-            used |= _uses(f, aero.functions)
+            used |= properties_used(f, aero.functions)
     return tuple(sorted(used - ours - set(aero.functions)))
 
 
@@ -96,8 +90,8 @@ def _aileron(fdm, airframe: Airframe) -> float:
     """xi at the trim: the aileron property the aerodynamics reads (c172x: the effective
     aileron, half the left minus the right one; others the left aileron)."""
     aero = airframe.aero
-    used = set().union(*(_uses(f, aero.functions) for fs in aero.axes.values() for f in fs))
-    for prop, sign in sorted(CONTROL_PROPERTIES["xi"], key=lambda ps: ps[0] not in used):
+    used = set().union(*(properties_used(f, aero.functions) for fs in aero.axes.values() for f in fs))
+    for prop, sign in CONTROL_PROPERTIES["xi"]:
         if prop in used:
             return sign * float(fdm[prop])
     return 0.0
@@ -125,7 +119,7 @@ def operating_point(fdm, airframe: Airframe) -> OperatingPoint:
         thrust=thrust, engine_moment=tuple(
             float(fdm[f"moments/{a}-prop-lbsft"]) * LBF * FT for a in "lmn"),
         gravity=float(g),
-        rho=float(fdm["atmosphere/rho-slugs_ft3"]) / rho_slug_ft3(1.0),
+        rho=float(fdm["atmosphere/rho-slugs_ft3"]) * SLUG_FT3,
         mass=float(fdm["inertia/mass-slugs"]) * SLUG, inertia=tuple(map(tuple, J.tolist())),
         cg=cg, held=held)
 

@@ -63,7 +63,8 @@ CONTROL_PROPERTIES = {
     "zeta": (("fcs/rudder-pos-rad", 1.0),),
 }
 _PSF = LBF / (FT * FT)  # one lbf/ft^2 in Pa
-_RHO = SLUG / FT ** 3  # one slug/ft^3 in kg/m^3
+#: One slug/ft^3 in kg/m^3 (JSBSim's density unit).
+SLUG_FT3 = SLUG / FT ** 3
 
 
 @lru_cache(maxsize=1)
@@ -86,7 +87,7 @@ def _sound(h):
     return np.interp(h, hs, a)
 
 
-def _uses(f: Function, functions: dict) -> frozenset[str]:
+def properties_used(f: Function, functions: dict) -> frozenset[str]:
     """Every property ``f`` reads, through the named functions it refers to."""
     seen: set[str] = set()
     todo = list(f.properties())
@@ -142,7 +143,7 @@ class TableAero:
         missing: dict[str, Function] = {}
         for fs in aero.axes.values():
             for f in fs:
-                for prop in sorted(_uses(f, aero.functions) - known):
+                for prop in sorted(properties_used(f, aero.functions) - known):
                     missing.setdefault(prop, f)
         if missing:
             first = next(iter(missing.values()))
@@ -151,18 +152,18 @@ class TableAero:
                 "computes from the state nor sets from a control; give their values in 'held' "
                 f"(first use: function {first.name!r})", file=first.file, line=first.line)
         for fn in aero.functions.values():
-            if ALPHADOT in _uses(fn, aero.functions) and _nonlinear_in(fn.node, ALPHADOT):
+            if ALPHADOT in properties_used(fn, aero.functions) and _nonlinear_in(fn.node, ALPHADOT):
                 raise InputError(f"function {fn.name!r} is not linear in {ALPHADOT} (a table, "
                                  "power or trigonometric function of it), which the "
                                  "acceleration-derivative expansion needs",
                                  file=fn.file, line=fn.line)
         r = structural_to_body(self.airframe.metrics.aero_rp, self.cg) / FT
         object.__setattr__(self, "_rp_ft", r)
-        used = set().union(*(_uses(f, aero.functions) for fs in aero.axes.values() for f in fs))
+        used = set().union(*(properties_used(f, aero.functions) for fs in aero.axes.values() for f in fs))
         object.__setattr__(self, "_mach", "velocities/mach" in used)
         object.__setattr__(self, "_alphadot_axes", tuple(
             n for n, fs in aero.axes.items()
-            if any(ALPHADOT in _uses(f, aero.functions) for f in fs)))
+            if any(ALPHADOT in properties_used(f, aero.functions) for f in fs)))
 
     # -- evaluation -----------------------------------------------------------------------
     def _state(self, x, controls, rho) -> dict:
@@ -247,17 +248,19 @@ class TableAero:
                       sums.get("YAW", 0.0) + zero + rx * F[1] - ry * F[0]])
         return F, M
 
+    def _sums(self, env: dict) -> dict:
+        """Every axis sum: LIFT first, then ``aero/cl-squared`` from it, then the others."""
+        axes = self.airframe.aero.axes
+        sums = self._axes(env, ["LIFT"]) if "LIFT" in axes else {}
+        env["aero/cl-squared"] = (sums.get("LIFT", 0.0) / env["aero/qbar-area"]) ** 2
+        sums.update(self._axes(env, [n for n in axes if n != "LIFT"]))
+        return sums
+
     def loads(self, x: np.ndarray, controls: np.ndarray, rho: np.ndarray) -> AeroLoads:
         """Body-axis aerodynamic force [N] and moment about the cg [N m]."""
         x = np.asarray(x, dtype=float)
         env = self._state(x, np.asarray(controls, dtype=float), np.asarray(rho, dtype=float))
-        aero = self.airframe.aero
-        order = ["LIFT"] + [n for n in aero.axes if n != "LIFT"]
-        sums = {}
-        sums["LIFT"] = self._axes(env, ["LIFT"])["LIFT"] if "LIFT" in aero.axes else 0.0
-        qs = env["aero/qbar-area"]
-        env["aero/cl-squared"] = (sums["LIFT"] / qs) ** 2
-        sums.update(self._axes(env, order[1:]))
+        sums = self._sums(env)
         alpha, beta = env["aero/alpha-rad"], env["aero/beta-rad"]
         ca, sa, cb, sb = np.cos(alpha), np.sin(alpha), np.cos(beta), np.sin(beta)
         zero = 0.0 * alpha
@@ -282,15 +285,9 @@ class TableAero:
         """The axis sums over qbar S (forces) and qbar S b|c (moments) at one state: a
         view for documentation and tests (JSBSim's units cancel)."""
         env = self._state(np.asarray(x, float), np.asarray(controls, float), float(rho))
-        sums = self._axes(env, ["LIFT"]) if "LIFT" in self.airframe.aero.axes else {}
+        sums = self._sums(env)
         qs = env["aero/qbar-area"]
-        env["aero/cl-squared"] = (sums.get("LIFT", 0.0) / qs) ** 2
-        sums.update(self._axes(env, [n for n in self.airframe.aero.axes if n != "LIFT"]))
         m = self.airframe.metrics
         ref = {"ROLL": m.b / FT, "PITCH": m.c / FT, "YAW": m.b / FT}
         return {n: float(v / (qs * ref.get(n, 1.0))) for n, v in sums.items()}
 
-
-def rho_slug_ft3(rho_si: float) -> float:
-    """Density in slug/ft^3 (JSBSim's unit) from kg/m^3."""
-    return rho_si / _RHO
