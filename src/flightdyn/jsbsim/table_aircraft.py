@@ -35,7 +35,8 @@ from .aero_tables import Airframe, read_airframe, structural_to_body
 from .paths import JSBSimAircraft
 from .table_model import CONTROL_PROPERTIES, SLUG_FT3, STATE_PROPERTIES, TableAero, properties_used
 
-__all__ = ["OperatingPoint", "held_properties", "operating_point", "table_aircraft"]
+__all__ = ["EngineThrust", "OperatingPoint", "held_properties", "operating_point",
+           "table_aircraft"]
 
 _IN = FT / 12.0
 

@@ -44,7 +44,8 @@ from ..units import FT, LBF, SLUG
 from .aero_tables import FORCE_AXES, Airframe, structural_to_body
 from .xml_functions import Function, Operation, Property, Table, evaluate_all
 
-__all__ = ["ALPHADOT", "CONTROL_PROPERTIES", "STATE_PROPERTIES", "TableAero"]
+__all__ = ["ALPHADOT", "CONTROL_PROPERTIES", "SLUG_FT3", "STATE_PROPERTIES", "TableAero",
+           "properties_used"]
 
 ALPHADOT = "aero/alphadot-rad_sec"
 #: The properties computed from the state (JSBSim's names and units).
