@@ -199,3 +199,35 @@ def test_mixed_axis_systems_are_refused(tmp_path):
     p.write_text(AIRCRAFT.replace('<axis name="PITCH"/>', '<axis name="X"/>'))
     with pytest.raises(InputError, match="mix JSBSim's axis systems"):
         read_airframe(p)
+
+
+def test_three_dimensional_table_with_its_own_grid_in_each_plane(tmp_path):
+    f = _function(tmp_path, """
+      <table>
+        <independentVar lookup="row">r</independentVar>
+        <independentVar lookup="column">c</independentVar>
+        <independentVar lookup="table">t</independentVar>
+        <tableData breakPoint="0">
+              0   1
+          0   0   0
+          1   0   0
+        </tableData>
+        <tableData breakPoint="10">
+              0   2
+          0   2   2
+          4   6   6
+        </tableData>
+      </table>""")
+    # plane t = 10 at r = 1: 2 + (6 - 2) / 4 = 3; t = 5 halfway to it: 1.5
+    assert f.evaluate(_env({"r": 1.0, "c": 0.5, "t": 5.0})) == pytest.approx(1.5, abs=1e-12)
+    got = f.evaluate(_env({"r": np.array([1.0, 1.0]), "c": np.array([0.5, 9.0]),
+                           "t": np.array([5.0, 20.0])}))
+    assert np.allclose(got, [1.5, 3.0], atol=1e-12)
+
+
+def test_declared_properties_are_held_at_their_value(tmp_path):
+    p = tmp_path / "decl.xml"
+    p.write_text(AIRCRAFT.replace("<aerodynamics>", '<aerodynamics>\n<property value="0.25">'
+                                  'aero/my-flag</property>'))
+    a = read_airframe(p)
+    assert a.aero.declared == {"aero/my-flag": 0.25}

@@ -34,7 +34,7 @@ held property, see :mod:`flightdyn.jsbsim.table_model`).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -157,13 +157,15 @@ class Thruster:
 @dataclass(frozen=True)
 class Aerodynamics:
     """The ``<aerodynamics>`` section: named functions (all, by property name), the axes
-    (name -> functions summed), the force-axis system (a key of :data:`FORCE_AXES`) and the
-    ignored elements as (tag, line)."""
+    (name -> functions summed), the force-axis system (a key of :data:`FORCE_AXES`), the
+    ignored elements as (tag, line) and the ``<property value=...>`` declarations (name ->
+    initial value, held unless given otherwise)."""
 
     functions: dict
     axes: dict
     force_axes: str
     ignored: tuple[tuple[str, int], ...]
+    declared: dict = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -266,6 +268,7 @@ def _read_aero(el: XmlElement) -> Aerodynamics:
                        "the aircraft file", field="aerodynamics.file")
     functions: dict[str, Function] = {}
     axes: dict[str, tuple[Function, ...]] = {}
+    declared: dict[str, float] = {}
     ignored = []
 
     def add(f: Function):
@@ -292,18 +295,25 @@ def _read_aero(el: XmlElement) -> Aerodynamics:
                 elif f.tag not in _IGNORED:
                     raise f.error(f"<{f.tag}> in an <axis> is not supported (only <function>)")
             axes[name] = axes.get(name, ()) + tuple(fs)
+        elif c.tag == "property":
+            # a declared property with its initial value (default 0): held unless set
+            try:
+                declared[c.text] = float(c.get("value", "0") or 0.0)
+            except ValueError:
+                raise c.error(f"a declared property's value must be a number, got "
+                              f"{c.get('value')!r}", field="property.value") from None
         elif c.tag in _IGNORED:
             if c.tag not in ("description", "documentation"):
                 ignored.append((c.tag, c.line))
         else:
             raise c.error(f"<{c.tag}> in <aerodynamics> is not supported; supported: function, "
-                          f"axis; ignored: alphalimits, hysteresis_limits")
+                          f"axis, property; ignored: alphalimits, hysteresis_limits")
     forces = {n for n in axes if n not in MOMENT_AXES}
     systems = [k for k, names in FORCE_AXES.items() if forces <= set(names)]
     if not systems:
         raise el.error(f"the force axes {sorted(forces)} mix JSBSim's axis systems "
                        "(LIFT/DRAG/SIDE, X/Y/Z or AXIAL/SIDE/NORMAL)", field="axis")
-    return Aerodynamics(functions, axes, systems[0], tuple(ignored))
+    return Aerodynamics(functions, axes, systems[0], tuple(ignored), declared)
 
 
 def read_airframe(xml: str | Path) -> Airframe:

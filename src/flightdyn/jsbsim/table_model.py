@@ -42,7 +42,7 @@ from ..eom.aero import AeroLoads
 from ..errors import InputError
 from ..units import FT, LBF, SLUG
 from .aero_tables import FORCE_AXES, Airframe, structural_to_body
-from .xml_functions import Function, Operation, Property, Table, evaluate_all
+from .xml_functions import Function, Operation, Property, Table, Table3D, evaluate_all
 
 __all__ = ["ALPHADOT", "CONTROL_PROPERTIES", "SLUG_FT3", "STATE_PROPERTIES", "TableAero",
            "properties_used"]
@@ -107,8 +107,8 @@ def _nonlinear_in(node, prop: str) -> bool:
     a quotient's numerator (the linearity the alpha' expansion needs)."""
     if isinstance(node, Property):
         return False
-    if isinstance(node, Table):
-        return prop in node.variables
+    if isinstance(node, (Table, Table3D)):
+        return prop in node.properties()
     if isinstance(node, Operation):
         if node.kind in ("product", "sum", "difference"):
             return any(_nonlinear_in(a, prop) for a in node.args)
@@ -129,7 +129,8 @@ class TableAero:
         The cg in JSBSim's structural frame [m] (moments are transferred to it).
     held : dict
         Values (JSBSim's units, as the property names say) of the properties that are
-        neither computed from the state nor set by a control: flaps, gear, ...
+        neither computed from the state nor set by a control: flaps, gear, ... A property
+        the file declares in ``<aerodynamics>`` is held at its declared value unless given.
     """
 
     airframe: Airframe
@@ -138,7 +139,9 @@ class TableAero:
 
     def __post_init__(self) -> None:
         aero = self.airframe.aero
-        known = set(STATE_PROPERTIES) | set(aero.functions) | set(self.held)
+        fixed = dict(aero.declared) | dict(self.held)
+        object.__setattr__(self, "_fixed", fixed)
+        known = set(STATE_PROPERTIES) | set(aero.functions) | set(fixed)
         known |= {p for props in CONTROL_PROPERTIES.values() for p, _ in props}
         known |= {"fcs/mag-elevator-pos-rad", "fcs/elevator-pos-deg", "fcs/rudder-pos-deg"}
         missing: dict[str, Function] = {}
@@ -211,7 +214,7 @@ class TableAero:
         env["fcs/mag-elevator-pos-rad"] = absolute(controls[0])
         env["fcs/elevator-pos-deg"] = controls[0] * d
         env["fcs/rudder-pos-deg"] = controls[2] * d
-        env.update({k: v for k, v in self.held.items() if k not in env})
+        env.update({k: v for k, v in self._fixed.items() if k not in env})
         return env
 
     def _axes(self, env: dict, names) -> dict:

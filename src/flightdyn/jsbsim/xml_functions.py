@@ -21,7 +21,7 @@ Semantics, as JSBSim's FGFunction/FGTable define them:
   table (``breakPoint``) variable unless ``lookup="row|column|table"`` says otherwise. A
   1-D table's data are (key, value) pairs; a 2-D table's first line is the column
   breakpoints and each further line a row key followed by its values; a 3-D table is a
-  list of 2-D ``<tableData breakPoint="...">`` blocks.
+  list of 2-D ``<tableData breakPoint="...">`` blocks, each with its own breakpoints.
 
 Values are numpy arrays or floats, so one evaluation serves a batch of states.
 """
@@ -47,6 +47,7 @@ __all__ = [
     "Operation",
     "Property",
     "Table",
+    "Table3D",
     "Value",
     "XmlElement",
     "parse_xml",
@@ -242,9 +243,9 @@ def _weight(bp: tuple[float, ...], x: float) -> tuple[int, float]:
 
 @dataclass(frozen=True)
 class Table:
-    """A 1-3 dimensional table: ``variables`` are (row, column, table) property names,
-    ``breaks`` their breakpoints and ``data`` the values (shape (rows,), (rows, columns)
-    or (tables, rows, columns)); read-only arrays."""
+    """A 1- or 2-dimensional table: ``variables`` are the (row, column) property names,
+    ``breaks`` their breakpoints and ``data`` the values (shape (rows,) or (rows,
+    columns)); read-only arrays."""
 
     variables: tuple[str, ...]
     breaks: tuple[np.ndarray, ...]
@@ -260,15 +261,9 @@ class Table:
         if len(keys) == 1:
             return d[i] + fi * (d[i + 1] - d[i])
         j, fj = _weight(bp[1], keys[1])
-
-        def plane(p):
-            a, b = p[i], p[i + 1]
-            return ((1 - fi) * (a[j] + fj * (a[j + 1] - a[j]))
-                    + fi * (b[j] + fj * (b[j + 1] - b[j])))
-        if len(keys) == 2:
-            return plane(d)
-        k, fk = _weight(bp[2], keys[2])
-        return (1 - fk) * plane(d[k]) + fk * plane(d[k + 1])
+        a, b = d[i], d[i + 1]
+        return ((1 - fi) * (a[j] + fj * (a[j + 1] - a[j]))
+                + fi * (b[j] + fj * (b[j + 1] - b[j])))
 
     def evaluate(self, env: Env):
         keys = [env(v) for v in self.variables]
@@ -278,18 +273,41 @@ class Table:
             return np.interp(keys[0], self.breaks[0], self.data)  # np.interp clamps
         i, fi = _weights(self.breaks[0], keys[0])
         j, fj = _weights(self.breaks[1], keys[1])
-        D = self.data if len(keys) == 3 else self.data[np.newaxis]
-
-        def plane(k):
-            return ((1 - fi) * ((1 - fj) * D[k, i, j] + fj * D[k, i, j + 1])
-                    + fi * ((1 - fj) * D[k, i + 1, j] + fj * D[k, i + 1, j + 1]))
-        if len(keys) == 2:
-            return plane(0)
-        k, fk = _weights(self.breaks[2], keys[2])
-        return (1 - fk) * plane(k) + fk * plane(k + 1)
+        D = self.data
+        return ((1 - fi) * ((1 - fj) * D[i, j] + fj * D[i, j + 1])
+                + fi * ((1 - fj) * D[i + 1, j] + fj * D[i + 1, j + 1]))
 
     def properties(self) -> frozenset[str]:
         return frozenset(self.variables)
+
+
+@dataclass(frozen=True)
+class Table3D:
+    """A 3-dimensional table: 2-D ``planes`` (each with its own row and column
+    breakpoints, as JSBSim allows) at the ``breaks`` of the table variable ``variable``,
+    interpolated linearly between the planes and clamped at the ends."""
+
+    variable: str
+    breaks: np.ndarray
+    planes: tuple[Table, ...]
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_bp", tuple(self.breaks.tolist()))
+
+    def evaluate(self, env: Env):
+        key = env(self.variable)
+        if isinstance(key, float):
+            k, fk = _weight(self._bp, key)
+            lo, hi = self.planes[k].evaluate(env), self.planes[k + 1].evaluate(env)
+            return lo + fk * (hi - lo)
+        k, fk = _weights(self.breaks, key)
+        vals = np.stack([np.broadcast_to(p.evaluate(env), np.shape(fk)) for p in self.planes])
+        lo = np.take_along_axis(vals, np.asarray(k)[np.newaxis], 0)[0]
+        hi = np.take_along_axis(vals, np.asarray(k + 1)[np.newaxis], 0)[0]
+        return lo + fk * (hi - lo)
+
+    def properties(self) -> frozenset[str]:
+        return frozenset((self.variable,)).union(*(p.properties() for p in self.planes))
 
 
 @dataclass(frozen=True)
@@ -309,7 +327,7 @@ class Function:
         return self.node.properties()
 
 
-Node = Value | Property | Operation | Table
+Node = Value | Property | Operation | Table | Table3D
 
 
 # -- reading -------------------------------------------------------------------------------
@@ -349,7 +367,7 @@ def _table_2d(el: XmlElement) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return keys, cols, np.array([r[1:] for r in rows[1:]], dtype=float)
 
 
-def _read_table(el: XmlElement) -> Table:
+def _read_table(el: XmlElement) -> Table | Table3D:
     ivars = el.findall("independentVar")
     if not 1 <= len(ivars) <= 3:
         raise el.error(f"a table needs 1 to 3 <independentVar> elements, got {len(ivars)}")
@@ -377,18 +395,20 @@ def _read_table(el: XmlElement) -> Table:
         keys, cols, data = _table_2d(datas[0])
         breaks = (keys, cols)
     else:
-        planes = [_table_2d(d) for d in datas]
-        for d, (k, c, _) in zip(datas, planes):
-            if not (np.array_equal(k, planes[0][0]) and np.array_equal(c, planes[0][1])):
-                raise d.error("every breakPoint block of a 3-D table must have the same row "
-                              "and column breakpoints (as this reader requires)")
         try:
             tb = [float(d.get("breakPoint", "")) for d in datas]
         except ValueError:
             raise datas[0].error("each <tableData> of a 3-D table needs a numeric "
                                  "breakPoint attribute") from None
-        breaks = (planes[0][0], planes[0][1], _increasing(datas[0], tb, "breakPoint"))
-        data = np.array([p[2] for p in planes])
+        planes = []
+        for d in datas:
+            k, c, v = _table_2d(d)
+            for a in (k, c, v):
+                a.setflags(write=False)
+            planes.append(Table(variables[:2], (k, c), v))
+        bt = _increasing(datas[0], tb, "breakPoint")
+        bt.setflags(write=False)
+        return Table3D(variables[2], bt, tuple(planes))
     for b in breaks:
         b.setflags(write=False)
     data.setflags(write=False)
