@@ -13,23 +13,24 @@ import numpy as np
 import pytest
 
 from flightdyn.errors import InputError
-from flightdyn.units import FT, LBF, SLUG
+from flightdyn.units import FT, KT, LBF, SLUG
 
 jsbsim = pytest.importorskip("jsbsim", reason="the jsbsim package is not installed "
                              "(pip install 'flightdyn[jsbsim]'); CI installs it")
 
 from flightdyn.jsbsim.aero_tables import read_airframe  # noqa: E402
 from flightdyn.jsbsim.paths import locate  # noqa: E402
+from flightdyn.jsbsim.session import JSBSimCondition, open_session  # noqa: E402
 from flightdyn.jsbsim.table_aircraft import operating_point, table_aircraft  # noqa: E402
 from flightdyn.jsbsim.table_check import compare_doublet  # noqa: E402
 from flightdyn.jsbsim.table_model import TableAero  # noqa: E402
 
-#: The stated conditions (straight and level; JSBSim's full trim): altitude [ft] and the
-#: initial-condition property of the speed.
+#: The stated conditions: straight and level, gear up (cruise configuration), JSBSim's
+#: full trim through flightdyn.jsbsim.session.
 CONDITIONS = {
-    "c172x": (4000.0, "ic/vt-kts", 90.0),
-    "B747": (40000.0, "ic/mach", 0.8),
-    "f16": (10000.0, "ic/mach", 0.6),
+    "c172x": JSBSimCondition(altitude=4000.0 * FT, airspeed=90.0 * KT),
+    "B747": JSBSimCondition(altitude=40000.0 * FT, mach=0.8),
+    "f16": JSBSimCondition(altitude=10000.0 * FT, mach=0.6),
 }
 
 #: Trim tolerances. flightdyn's Earth is flat and does not rotate; JSBSim's rotates
@@ -56,20 +57,14 @@ V_TOL = 0.05  # m/s
 
 
 def _trimmed_fdm(name: str):
-    """A JSBSim FDM of the bundled aircraft, trimmed by JSBSim at CONDITIONS[name]."""
-    h_ft, prop, speed = CONDITIONS[name]
-    fdm = jsbsim.FGFDMExec(jsbsim.get_default_root_dir())
-    fdm.set_debug_level(0)
-    fdm.load_model(name)
-    fdm["ic/h-sl-ft"] = h_ft
-    fdm[prop] = speed
-    fdm["ic/gamma-deg"] = 0.0
-    fdm.run_ic()
-    fdm["propulsion/set-running"] = -1
-    fdm["gear/gear-cmd-norm"] = 0.0
-    fdm.run_ic()
-    fdm["simulation/do_simple_trim"] = 1
-    return fdm
+    """A JSBSim FDM of the bundled aircraft, trimmed by JSBSim at CONDITIONS[name] with
+    the gear up."""
+    s = open_session(f"jsbsim:{name}")
+    s.set_condition(CONDITIONS[name])
+    s.set("gear/gear-cmd-norm", 0.0)
+    s.run_ic()
+    s.trim()
+    return s.fdm
 
 
 @pytest.fixture(scope="module")

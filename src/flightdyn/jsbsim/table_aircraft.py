@@ -99,7 +99,9 @@ def _aileron(fdm, airframe: Airframe) -> float:
 
 
 def operating_point(fdm, airframe: Airframe) -> OperatingPoint:
-    """Read the operating point from a JSBSim FDM (``fdm[property]``, after its trim)."""
+    """Read the operating point from a JSBSim FDM (``fdm[property]``, after its trim; a
+    session holding the FDM as ``.fdm`` is accepted too)."""
+    fdm = getattr(fdm, "fdm", fdm)
     g = fdm["accelerations/gravity-ft_sec2"] * FT
     n_eng = max(1, len(airframe.thrusters))
     thrust = sum(float(fdm[f"propulsion/engine[{i}]/thrust-lbs"]) for i in range(n_eng)) * LBF

@@ -96,7 +96,8 @@ def compare_doublet(fdm, airframe: Airframe, *, amplitude: float = 0.1, start: f
                     width: float = 1.0, duration: float = 10.0, dt: float = 1.0 / 40.0
                     ) -> DoubletComparison:
     """Trim and an elevator doublet of ``airframe`` in flightdyn's 6-DOF against the
-    JSBSim FDM ``fdm`` (already trimmed by JSBSim; it is flown on by the doublet).
+    JSBSim FDM ``fdm`` (a ``jsbsim.FGFDMExec`` or a session holding one as ``.fdm``,
+    already trimmed by JSBSim; the doublet flies it on).
 
     Parameters
     ----------
@@ -107,6 +108,7 @@ def compare_doublet(fdm, airframe: Airframe, *, amplitude: float = 0.1, start: f
     dt : float
         flightdyn's RK4 step [s].
     """
+    fdm = getattr(fdm, "fdm", fdm)  # a flightdyn.jsbsim.session.JSBSimSession or the FDM
     point = operating_point(fdm, airframe)
     model = table_aircraft(airframe, point)
     fd_trim = trim(model, StraightFlight(), airspeed=point.airspeed, altitude=point.altitude)
