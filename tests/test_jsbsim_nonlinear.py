@@ -88,6 +88,10 @@ def test_aero_loads_equal_jsbsims_at_its_trim(name):
     # the same functions of the same state: agreement to JSBSim's unit-conversion digits
     assert np.allclose(a.force, F, rtol=0, atol=2e-6 * scale_F)
     assert np.allclose(a.moment, M, rtol=0, atol=2e-6 * scale_M)
+    # the lift coefficient of the axis sums, squared, is JSBSim's aero/cl-squared
+    rho = model.density(model.reference["altitude"])
+    CL = model.aero.coefficients(x, u, rho)["LIFT"]
+    assert CL ** 2 == pytest.approx(fdm["aero/cl-squared"], rel=1e-5)
 
 
 @pytest.mark.parametrize("name", sorted(CONDITIONS))
