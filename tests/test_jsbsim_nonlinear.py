@@ -19,6 +19,7 @@ jsbsim = pytest.importorskip("jsbsim", reason="the jsbsim package is not install
                              "(pip install 'flightdyn[jsbsim]'); CI installs it")
 
 from flightdyn.jsbsim.aero_tables import read_airframe  # noqa: E402
+from flightdyn.jsbsim.engine_tables import PoweredTableAero  # noqa: E402
 from flightdyn.jsbsim.paths import locate  # noqa: E402
 from flightdyn.jsbsim.session import JSBSimCondition, open_session  # noqa: E402
 from flightdyn.jsbsim.table_aircraft import operating_point, table_aircraft  # noqa: E402
@@ -37,8 +38,9 @@ CONDITIONS = {
 #: (WGS84): at JSBSim's trim state flightdyn's model has a residual w' of about 0.034 m/s^2
 #: (2 Omega V, Coriolis) and u' up to 0.003 m/s^2, i.e. 0.35 % of g in the lift, so alpha
 #: may differ by up to ~0.0005 rad and the elevator that balances it by as much again;
-#: the thrust line and engine moments are JSBSim's at its trim (table_aircraft), so the
-#: throttle differs only by the drag change of that alpha difference (< 1 %).
+#: the thrust (turbine tables, or the c172x's thrust per throttle from JSBSim's trim) and
+#: the engine moments are JSBSim's at its trim, so the throttle differs only by the drag
+#: change of that alpha difference (< 1 %).
 ALPHA_TOL = 1.0e-3  # rad
 ELEVATOR_TOL = 1.0e-3  # rad
 THROTTLE_REL_TOL = 0.01
@@ -46,9 +48,9 @@ THROTTLE_REL_TOL = 0.01
 #: Doublet tolerances: max |flightdyn - JSBSim| of the change from trim over 10 s, as a
 #: fraction of JSBSim's peak change (alpha, q, theta), for V the larger of that and
 #: V_TOL. Model differences: the flat non-rotating Earth (above: 0.003 m/s^2 along the path
-#: is 0.03 m/s in 10 s, more than 5 % of the B747's 0.12 m/s speed change); engines as
-#: throttle x constant thrust where JSBSim's propeller thrust changes with airspeed (c172x:
-#: 5 % during the doublet) and its turbines spool; the f16's leading-edge flap held at its
+#: is 0.03 m/s in 10 s, more than 5 % of the B747's 0.12 m/s speed change); the c172x's
+#: thrust per throttle constant where JSBSim's propeller thrust changes with airspeed (5 %
+#: during the doublet); steady turbine thrust where JSBSim's spools lag; the f16's leading-edge flap held at its
 #: trim value where JSBSim's FCS schedules it with alpha; JSBSim's alpha' and cl-squared
 #: taken from the previous step; its Adams-Bashforth integration at 1/120 s against
 #: flightdyn's RK4 at 1/40 s.
@@ -80,7 +82,8 @@ def test_aero_loads_equal_jsbsims_at_its_trim(name):
     airframe = read_airframe(locate(f"jsbsim:{name}").xml)
     model = table_aircraft(airframe, operating_point(fdm, airframe))
     x, u = model.reference["x"], model.reference["controls"]
-    a = model.aero.loads(x, u, model.density(model.reference["altitude"]))
+    aero = getattr(model.aero, "aero", model.aero)  # without the turbines' thrust
+    a = aero.loads(x, u, model.density(model.reference["altitude"]))
     F = [fdm[f"forces/fb{k}-aero-lbs"] * LBF for k in "xyz"]
     M = [fdm[f"moments/{k}-aero-lbsft"] * LBF * FT for k in "lmn"]
     scale_F = float(np.linalg.norm(F))
@@ -90,7 +93,7 @@ def test_aero_loads_equal_jsbsims_at_its_trim(name):
     assert np.allclose(a.moment, M, rtol=0, atol=2e-6 * scale_M)
     # the lift coefficient of the axis sums, squared, is JSBSim's aero/cl-squared
     rho = model.density(model.reference["altitude"])
-    CL = model.aero.coefficients(x, u, rho)["LIFT"]
+    CL = aero.coefficients(x, u, rho)["LIFT"]
     assert CL ** 2 == pytest.approx(fdm["aero/cl-squared"], rel=1e-5)
 
 
@@ -155,3 +158,22 @@ def test_a_property_nobody_sets_is_named_with_file_and_line():
     with pytest.raises(InputError, match="fcs/flap-pos-deg.*gear/gear-pos-norm") as err:
         TableAero(airframe, airframe.mass.cg, held={})
     assert err.value.file.endswith("B747.xml") and err.value.line > 0
+
+
+@pytest.mark.parametrize("name", ["B747", "f16"])
+def test_turbine_thrust_tables_give_jsbsims_thrust_at_its_trim(name):
+    fdm = _trimmed_fdm(name)
+    airframe = read_airframe(locate(f"jsbsim:{name}").xml)
+    model = table_aircraft(airframe, operating_point(fdm, airframe))
+    assert isinstance(model.aero, PoweredTableAero)
+    x, u = model.reference["x"], model.reference["controls"]
+    F, _ = model.aero.thrust(x, u[3])
+    n = len(airframe.thrusters)
+    want = sum(fdm[f"propulsion/engine[{i}]/thrust-lbs"] for i in range(n)) * LBF
+    # Mach from flightdyn's ISA speed of sound (tabulated within 3e-6) against JSBSim's
+    assert float(np.linalg.norm(F)) == pytest.approx(want, rel=1e-5)
+    # and the thrust changes with Mach as JSBSim's MilThrust table says: not a constant
+    x2 = x.copy()
+    x2[:3] *= 1.1
+    F2, _ = model.aero.thrust(x2, u[3])
+    assert abs(float(np.linalg.norm(F2)) / float(np.linalg.norm(F)) - 1.0) > 1e-3

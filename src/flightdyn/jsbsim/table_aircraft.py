@@ -9,13 +9,16 @@ What comes from where (stated per aircraft in ``docs/jsbsim-nonlinear.md``):
   mass bookkeeping are not a model difference; the file's ``<mass_balance>`` as read by
   :func:`flightdyn.jsbsim.aero_tables.read_airframe` is checked against them in the tests;
 * density: ISA 1976 scaled to JSBSim's density at the trim altitude;
-* engines: **not** JSBSim's engine models (piston + propeller tables, turbine spool
-  dynamics). A stated simple model (:class:`EngineThrust`): thrust = throttle * T_trim /
-  throttle_trim * (rho / rho_trim) along the mean thruster axis through the mean thruster
-  location, with T_trim the sum of JSBSim's engine thrusts at its trim and throttle the
-  pilot's command ``fcs/throttle-cmd-norm``, plus the propeller torque reaction JSBSim has
-  at the trim, in proportion to the thrust. The thrust does not change with airspeed, and
-  a trim throttle that agrees with JSBSim's says that the drag agrees;
+* engines: a turbine engine file with thrust tables gives JSBSim's steady turbine thrust
+  (:mod:`flightdyn.jsbsim.engine_tables`: Mach and altitude from the state, no spool
+  dynamics). Any other engine (piston + propeller) has the stated simple model
+  :class:`EngineThrust`: thrust = throttle * T_trim / throttle_trim * (rho / rho_trim)
+  along the mean thruster axis through the mean thruster location, with T_trim the sum of
+  JSBSim's engine thrusts at its trim and throttle the pilot's command
+  ``fcs/throttle-cmd-norm``, plus the engine moment JSBSim has at the trim beyond the
+  thrust line (torque reaction, p-factor), in proportion to the thrust. That thrust does
+  not change with airspeed, and a trim throttle that agrees with JSBSim's says that the
+  drag agrees;
 * FCS: none; the controls are surface positions (see :mod:`flightdyn.jsbsim.table_model`).
 """
 
@@ -32,6 +35,7 @@ from ..eom.rigid_body import Attitude, RigidBody
 from ..errors import InputError
 from ..units import FT, LBF, SLUG
 from .aero_tables import Airframe, read_airframe, structural_to_body
+from .engine_tables import NoThrust, PoweredTableAero, engine_file, read_turbine
 from .paths import JSBSimAircraft
 from .table_model import CONTROL_PROPERTIES, SLUG_FT3, STATE_PROPERTIES, TableAero, properties_used
 
@@ -45,7 +49,7 @@ _IN = FT / 12.0
 class OperatingPoint:
     """A trimmed JSBSim state in SI: altitude [m], true airspeed [m/s], alpha, beta, phi,
     theta [rad],
-    surface positions [rad], throttle command [-], total thrust [N], the engines' body-axis
+    surface positions [rad], throttle command and position [-], total thrust [N], the engines' body-axis
     moment about the cg [N m], gravity [m/s^2],
     density [kg/m^3], mass [kg], body-axis inertia tensor about the cg [kg m^2], cg in the
     structural frame [m], and the held property values (JSBSim's units)."""
@@ -60,6 +64,7 @@ class OperatingPoint:
     aileron: float
     rudder: float
     throttle: float
+    throttle_position: float
     thrust: float
     engine_moment: tuple
     gravity: float
@@ -119,6 +124,7 @@ def operating_point(fdm, airframe: Airframe) -> OperatingPoint:
         phi=float(fdm["attitude/phi-rad"]), theta=float(fdm["attitude/theta-rad"]),
         elevator=float(fdm["fcs/elevator-pos-rad"]), aileron=_aileron(fdm, airframe),
         rudder=float(fdm["fcs/rudder-pos-rad"]), throttle=float(fdm["fcs/throttle-cmd-norm[0]"]),
+        throttle_position=float(fdm["fcs/throttle-pos-norm[0]"]),
         thrust=thrust, engine_moment=tuple(
             float(fdm[f"moments/{a}-prop-lbsft"]) * LBF * FT for a in "lmn"),
         gravity=float(g),
@@ -181,6 +187,34 @@ def _thrust(airframe: Airframe, point: OperatingPoint) -> EngineThrust:
     return EngineThrust(k, point.rho, axis, tuple(float(v) for v in r), extra, note)
 
 
+def _turbines(airframe: Airframe, point: OperatingPoint):
+    """The aero model with JSBSim's turbine thrust tables and a :class:`NoThrust`, when every
+    engine is a turbine with tables (:mod:`flightdyn.jsbsim.engine_tables`); else None."""
+    th = airframe.thrusters
+    files = [engine_file(airframe.file, t.engine) for t in th]
+    if not th or any(f is None for f in files):
+        return None
+    engines = [read_turbine(f) for f in files]
+    if any(e is None for e in engines):
+        return None
+    if not point.throttle > 0:
+        raise InputError(f"JSBSim's trim has throttle command {point.throttle:.3g}; the "
+                         "throttle gain of the turbine model needs a positive one",
+                         field="throttle")
+    gain = point.throttle_position / point.throttle
+    rows = []
+    for t, e in zip(th, engines):
+        axis = (math.cos(t.pitch) * math.cos(t.yaw), math.cos(t.pitch) * math.sin(t.yaw),
+                -math.sin(t.pitch))
+        rows.append((e, tuple(float(v) for v in structural_to_body(t.location, point.cg)), axis))
+    aero = PoweredTableAero(TableAero(airframe, point.cg, dict(point.held)), tuple(rows), gain)
+    names = ", ".join(sorted({e.name for e in engines}))
+    note = (f"engines ({len(th)} x {names}): JSBSim's turbine thrust tables (IdleThrust, "
+            f"MilThrust), steady state: no spool dynamics, afterburner, injection or bleed; "
+            f"throttle position = {gain:.4g} x command (JSBSim's FCS at the trim)")
+    return aero, NoThrust(note)
+
+
 def table_aircraft(aircraft: JSBSimAircraft | Airframe, point: OperatingPoint, *,
                    attitude: Attitude | str = Attitude.EULER) -> NonlinearAircraft:
     """flightdyn's nonlinear model of a JSBSim aircraft at ``point`` (see the module
@@ -188,7 +222,11 @@ def table_aircraft(aircraft: JSBSimAircraft | Airframe, point: OperatingPoint, *
     airframe = aircraft if isinstance(aircraft, Airframe) else read_airframe(aircraft.xml)
     aero = TableAero(airframe, point.cg, dict(point.held))
     body = RigidBody(point.mass, np.array(point.inertia, dtype=float), point.gravity)
-    thrust = _thrust(airframe, point)
+    turbines = _turbines(airframe, point)
+    if turbines is not None:
+        aero, thrust = turbines
+    else:
+        thrust = _thrust(airframe, point)
     att = Attitude(attitude)
     V, a, b, th, h = point.airspeed, point.alpha, point.beta, point.theta, point.altitude
     x0 = np.array([V * math.cos(a) * math.cos(b), V * math.sin(b), V * math.sin(a) * math.cos(b),

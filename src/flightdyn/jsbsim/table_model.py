@@ -45,7 +45,7 @@ from .aero_tables import FORCE_AXES, Airframe, structural_to_body
 from .xml_functions import Function, Operation, Property, Table, Table3D, evaluate_all
 
 __all__ = ["ALPHADOT", "CONTROL_PROPERTIES", "SLUG_FT3", "STATE_PROPERTIES", "TableAero",
-           "properties_used"]
+           "properties_used", "speed_of_sound_table"]
 
 ALPHADOT = "aero/alphadot-rad_sec"
 #: The properties computed from the state (JSBSim's names and units).
@@ -79,7 +79,7 @@ def _sound_table() -> tuple[np.ndarray, np.ndarray, list, list]:
     return h, a, h.tolist(), a.tolist()
 
 
-def _sound(h):
+def speed_of_sound_table(h):
     """Speed of sound [m/s] at altitude h [m] (float or array), from :func:`_sound_table`."""
     hs, a, hl, al = _sound_table()
     if isinstance(h, float):
@@ -207,7 +207,7 @@ class TableAero:
             ALPHADOT: 0.0 * u,
         }
         if self._mach:
-            env["velocities/mach"] = V / _sound(h)
+            env["velocities/mach"] = V / speed_of_sound_table(h)
         for (name, props), val in zip(CONTROL_PROPERTIES.items(), controls[:3]):
             for prop, sign in props:
                 env[prop] = sign * val
