@@ -100,6 +100,7 @@ nav:
       - Handling qualities: handling-qualities.md
       - Transfer functions and SAS: control.md
       - Rotorcraft: rotorcraft.md
+      - The 6-DOF on JSBSim aerodynamics: jsbsim-nonlinear.md
   - Validation:
       - Reference cases and agreement: validation/reference-cases.md
       - What checking the data taught: reference-data.md
