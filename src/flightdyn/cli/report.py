@@ -11,6 +11,7 @@ import click
 
 from .common import UsageProblem, _fail, _target_models, safe_name, write_text_output
 from .flags import class_category_options, derivatives_option, model_options
+from .jsbsim import jsbsim_options
 
 #: click commands defined in this module, added to the root group by flightdyn.cli
 COMMANDS: list = []
@@ -18,6 +19,7 @@ COMMANDS: list = []
 
 @click.command("report")
 @click.argument("target")
+@jsbsim_options
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default=None,
               help="The HTML file to write (default: report-NAME.html in the current "
                    "folder, NAME from TARGET).")
