@@ -222,3 +222,26 @@ def test_library_input_errors():
         build_report("b747-fc5", "VII", "B", figures=False)
     with pytest.raises(InputError, match="specification"):
         build_report("b747-fc5", "III", "B", specification="MIL-X", figures=False)
+
+
+def test_a_jsbsim_aircraft(tmp_path):
+    """A JSBSim target: the aircraft section is JSBSim's trim (condition, controls, mass and
+    reference geometry of the FDM, the left-out coupling), and the modes on the page are
+    those of the same linearisation computed here."""
+    pytest.importorskip("jsbsim", reason="the jsbsim package is not installed "
+                        "(pip install 'flightdyn[jsbsim]'); CI installs it")
+    from flightdyn.jsbsim.session import JSBSimCondition
+    from flightdyn.jsbsim.target import JSBSimOptions
+    from flightdyn.units import FT
+    out = tmp_path / "b747.html"
+    r = _run("report", "jsbsim:B747", "--altitude", "40000 ft", "--speed", "0.8 mach",
+             "--class", "III", "--category", "B", "--no-figures", "-o", out)
+    assert r.exit_code == 0, r.output
+    page = out.read_text(encoding="utf-8")
+    text = _text(page)
+    assert "JSBSim aircraft jsbsim:B747, trimmed" in text and "JSBSim&#x27;s trim" in page
+    assert "Left out: a .m file" not in page
+    assert "flightdyn&#x27;s central differences" in page and "A_lon_lat" in text
+    opts = JSBSimOptions(JSBSimCondition(altitude=40000 * FT, mach=0.8))
+    for value in _mode_numbers("jsbsim:B747", jsbsim=opts):
+        assert value in text

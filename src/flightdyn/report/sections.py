@@ -45,6 +45,8 @@ def aircraft_section(tgt) -> Section:
     geometry and derivatives, each with its unit."""
     title = "Aircraft, sources, condition, mass and derivatives"
     ac = tgt.aircraft
+    if getattr(tgt, "linearization", None) is not None:
+        return Section("aircraft", title, _jsbsim_aircraft(tgt))
     if ac is None:
         return Section("aircraft", title, skipped="a .m file holds only the matrices A and B "
                        "(below): it names no aircraft, source, flight condition, mass or "
@@ -79,6 +81,49 @@ def aircraft_section(tgt) -> Section:
     if notes:
         parts.append("<h3>Notes</h3>" + bullet_list(notes))
     return Section("aircraft", title, "".join(parts))
+
+
+#: How a JSBSim aircraft was linearised, by ``JSBSimLinearization.method``.
+_JSBSIM_METHODS = {"central": "flightdyn's central differences through JSBSim's FDM",
+                   "jsbsim": "JSBSim's own FGLinearization"}
+
+
+def _jsbsim_aircraft(tgt) -> str:
+    """A JSBSim aircraft: JSBSim's trim (condition, attitude, controls, residual), the FDM's
+    mass, inertia and reference geometry there, whether its FCS is in the loop, and the
+    size of the coupling the decoupled models leave out (:mod:`flightdyn.jsbsim.linearize`);
+    its derivatives are on ``flightdyn derivatives TARGET`` (recovered from the models)."""
+    lin = tgt.linearization
+    t, ref = lin.trim, lin.reference
+    how = _JSBSIM_METHODS.get(lin.method, lin.method)
+    named = t.aircraft if t.aircraft == tgt.label else f"{t.aircraft} (target {tgt.label})"
+    parts = [paragraph(f"JSBSim aircraft {named}, trimmed by JSBSim's own trim and "
+                       f"linearised by {how}; FCS: {lin.fcs}.")]
+    parts.append('<div class="grid">' + _quantities("JSBSim's trim", [
+        ["altitude h", t.altitude, "m"], ["true airspeed V0", t.airspeed, "m/s"],
+        ["Mach number", t.mach, "-"], ["alpha_e", math.degrees(t.alpha), "deg"],
+        ["theta_e", math.degrees(t.theta), "deg"], ["gamma", math.degrees(t.gamma), "deg"],
+        ["bank phi", math.degrees(t.phi), "deg"],
+        ["elevator deflection", math.degrees(t.elevator_position), "deg"],
+        ["pitch trim command", t.pitch_trim, "-"],
+        ["throttle", ", ".join(f"{x:.4g}" for x in t.throttle), "-"],
+        ["converged", "yes" if t.converged else "no", ""]]))
+    if ref:
+        parts.append(_quantities("Mass, inertia and reference geometry (FDM at the trim)", [
+            [k, ref[k], ref.get("units", {}).get(k, "")]
+            for k in ("mass", "Ix", "Iy", "Iz", "Ixz", "S", "b", "c", "density") if k in ref]))
+    parts.append(_quantities("Coupling the decoupled models leave out (relative to the "
+                             "largest direct entry)",
+                             [[k, v, "-"] for k, v in lin.coupling.items()
+                              if isinstance(v, float)]))
+    parts.append("</div>")
+    if t.residual:
+        parts.append(paragraph("Trim residual: " + ", ".join(
+            f"{k} {v:.3g}" for k, v in t.residual.items())
+            + " (m/s^2 for u', v', w'; rad/s^2 for p', q', r').", "note"))
+    if lin.notes:
+        parts.append("<h3>Notes</h3>" + bullet_list(lin.notes))
+    return "".join(parts)
 
 
 def _derivatives_table(d) -> str:
