@@ -14,7 +14,7 @@ from typing import Any, NoReturn
 
 import numpy as np
 
-__all__ = ["FrozenDict", "deep_freeze"]
+__all__ = ["FrozenDict", "deep_freeze", "freeze_fields"]
 
 
 class FrozenDict(dict):
@@ -53,3 +53,10 @@ def deep_freeze(value: Any) -> Any:
         out.setflags(write=False)
         return out
     return value
+
+
+def freeze_fields(obj: Any, *names: str) -> None:
+    """Make the named fields of a frozen dataclass read-only all the way down (each replaced
+    by its :func:`deep_freeze`); called from the class's ``__post_init__``."""
+    for name in names:
+        object.__setattr__(obj, name, deep_freeze(getattr(obj, name)))

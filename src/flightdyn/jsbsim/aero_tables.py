@@ -39,6 +39,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..frozen import freeze_fields
 from ..units import DEG, FT, LBM, SLUG
 from .xml_functions import Function, XmlElement, parse_xml, read_function
 
@@ -166,6 +167,9 @@ class Aerodynamics:
     force_axes: str
     ignored: tuple[tuple[str, int], ...]
     declared: dict = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        freeze_fields(self, 'functions', 'axes', 'declared')  # read-only, all the way down
 
 
 @dataclass(frozen=True)

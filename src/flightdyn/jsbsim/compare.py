@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ..frozen import freeze_fields
 from ..derivatives.convert import to_axes, to_normalised
 from ..frames import Axes
 from ..linear.modes import eigen_analysis
@@ -37,6 +38,9 @@ class Comparison:
     derivatives: dict
     differences: tuple[str, ...]
     facts: dict
+
+    def __post_init__(self) -> None:
+        freeze_fields(self, 'modes', 'derivatives', 'facts')  # read-only, all the way down
 
     def to_dict(self) -> dict:
         return {"targets": list(self.labels), "modes": self.modes,

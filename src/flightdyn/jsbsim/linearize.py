@@ -56,6 +56,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..frozen import freeze_fields
 from ..errors import InputError
 from ..linear.statespace import (LATERAL_INPUTS, LATERAL_STATES, LONGITUDINAL_INPUTS,
                                  LONGITUDINAL_STATES, Axis, StateSpace)
@@ -118,6 +119,9 @@ class JSBSimLinearization:
     #: the FDM's mass, inertia (body axes), reference geometry (XML ``<metrics>``: wing area,
     #: span, mean chord), density and gravity at the trim, in SI (:func:`_reference`)
     reference: dict = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        freeze_fields(self, 'coupling', 'input_gains', 'reference')  # read-only, all the way down
 
     @property
     def models(self) -> dict[str, StateSpace]:

@@ -27,6 +27,7 @@ import sys
 import tempfile
 from dataclasses import dataclass, field
 
+from ..frozen import freeze_fields
 from ..errors import FlightdynError, InputError
 from ..units import FT, LBF, SLUG
 from ..validation import check
@@ -176,6 +177,9 @@ class JSBSimTrim:
     fuel: float
     residual: dict = field(default_factory=dict)
     message: str = ""
+
+    def __post_init__(self) -> None:
+        freeze_fields(self, 'residual')  # read-only, all the way down
 
     def to_dict(self) -> dict:
         """The trim as a JSON-able document (SI, with units)."""

@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..frozen import freeze_fields
 from ..atmosphere import density as isa_density
 from ..eom.model import NonlinearAircraft
 from ..eom.rigid_body import Attitude, RigidBody
@@ -73,6 +74,9 @@ class OperatingPoint:
     inertia: tuple
     cg: tuple
     held: dict = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        freeze_fields(self, 'held')  # read-only, all the way down
 
     def to_dict(self) -> dict:
         from dataclasses import asdict

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..frozen import freeze_fields
 from ..eom.simulate import simulate
 from ..eom.trim import StraightFlight, trim
 from ..units import FT
@@ -63,6 +64,9 @@ class DoubletComparison:
     peak: dict
     elevator_range: tuple[float, float]
     notes: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        freeze_fields(self, 'trim', 'jsbsim', 'flightdyn', 'max_difference', 'peak')
 
     def to_dict(self) -> dict:
         return {"aircraft": self.aircraft, "altitude": self.altitude, "airspeed": self.airspeed,
