@@ -26,12 +26,6 @@ BEGIN, END = "<!-- agreement-table:begin -->", "<!-- agreement-table:end -->"
 # A point matched here is a strict xfail: it must miss the 10 % (if it agrees, the entry is
 # wrong and the test says so). The reasons name the DATCOM section and the difference; they
 # are explained at length in docs/datcom.md ("Remaining differences").
-_TWO_PANEL = ("two-panel planform (cranked TYPE 3, double delta TYPE 2): Digital DATCOM's "
-              "printed C_L_alpha of these low-aspect-ratio wings (A = 1.6) is the slope of its "
-              "non-linear lift curve (DATCOM 4.1.3.3, 4.1.3.4; WTLIFT's low-aspect-ratio "
-              "branch), above the Helmbold form of the whole wing (4.1.3.2) and of its two "
-              "panels (4.1.3.4), with the moment of that curve; flightdyn takes one "
-              "equivalent trapezoid (issue 16 item 6)")
 _NONLINEAR_LIFT = ("Digital prints the local slope of its non-linear C_L(alpha) and C_m(alpha) "
                    "(DATCOM 4.1.3.3, 4.1.4.3 with the section's camber and CLMAX); flightdyn's "
                    "lift and moment are linear in alpha")
@@ -57,7 +51,6 @@ _CNP_WING = ("wing C_n_p (DATCOM 7.1.2.3) at C_L 0.125: 9 % above Digital's; the
              "drag-due-to-lift term, not traced")
 
 KNOWN: tuple[tuple, ...] = (
-    (r"ex2", {2, 3}, {0.6}, {"CL_alpha", "Cm_alpha"}, None, _TWO_PANEL),
     (r"ex2", {1}, {0.6}, {"CL_alpha", "Cm_alpha"}, {2.0, 4.0}, _NONLINEAR_LIFT),
     (r"ex3_damp|ex8_damp", {1}, {0.6}, {"Cm_alpha"}, {2.0, 4.0}, _CMA_ALPHA),
     (r"ex7_damp", {1}, {0.6}, {"Cm_alpha"}, {4.0}, _CMA_ALPHA),

@@ -53,6 +53,10 @@ class WingTailLift:
     #: tail's with ``datcom_variant = "digital"``)
     x_ac_h: float | None = None
     eps: float = 0.0        #: downwash angle at the tail [rad] (vortex-sheet method only)
+    #: a two-panel wing alone on Digital DATCOM's lift curve (:mod:`flightdyn.datcom.
+    #: lift_curve`): the wing's angle alpha + i_w [rad] at the trim lift, and its lift on S
+    curve_alpha: float | None = None
+    curve_lift: float | None = None
 
 
 @dataclass(frozen=True)
@@ -140,6 +144,10 @@ class DatcomContext:
     experimental: dict | None = None
     wing_cm0: float = 0.0           #: the wing's zero-lift C_m on S, c (a deck's CMO, 4.1.4.1)
     deck_chord: float | None = None  #: a deck's CBARR in its own length unit (SUBLAT's x)
+    #: a deck's wing planform TYPE (1 straight tapered, 2 double delta, 3 cranked)
+    planform_type: int = 1
+    #: a deck's angle-of-attack schedule ALSCHD [rad] (the lift curve of DATCOM 4.1.3.3)
+    alpha_schedule: tuple[float, ...] | None = None
 
     @classmethod
     def build(cls, geometry: AircraftGeometry, condition: FlightCondition,

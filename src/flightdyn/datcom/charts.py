@@ -17,7 +17,8 @@ term -11) of subroutine CLRDER; and, in ``suction_tables.json``, the wing drag-d
 inputs of subroutine CDRAG (DATCOM 4.1.5.2): the leading-edge suction parameter of figure
 4.1.5.2-53B and the K_W(B) of figure 4.3.1.2-10A as tables, and figure 4.1.5.2-53A, which
 Digital DATCOM codes as a polynomial fit (subroutine FIG53A), as its coefficients, evaluated by
-:func:`suction_parameter_53a`. Labels
+:func:`suction_parameter_53a`; and, in ``lift_curve_tables.json``, the two-panel wings' lift
+curve of subroutines WTLIFT and LIFTCF (figures 4.1.3.2-52, 4.1.3.3-56, -57). Labels
 are Digital DATCOM's (1976 DATCOM figure numbering; its 7.1.2.2 is roll damping).
 
 :func:`lookup` interpolates linearly on the chart's grid (axes sorted ascending) and
@@ -110,6 +111,11 @@ CHARTS = {
     # suction_tables.json (Digital DATCOM CDRAG): drag due to lift with leading-edge suction
     "4.1.5.2-53B": ("suction_tables.json", "fig_4_1_5_2_53B_R", ("Z",)),
     "4.3.1.2-10A": ("suction_tables.json", "fig_4_3_1_2_10A_KWB", ("d_over_b",)),
+    # lift_curve_tables.json (Digital DATCOM WTLIFT, LIFTCF): two-panel wings' lift curve
+    "4.1.3.2-52": ("lift_curve_tables.json", "fig_4_1_3_2_52_CL_ratio_cranked", ("beta_A",)),
+    "4.1.3.3-56": ("lift_curve_tables.json", "fig_4_1_3_3_56_CL_double_delta",
+                   ("alpha_deg", "beta_tan_LE")),
+    "4.1.3.3-57": ("lift_curve_tables.json", "fig_4_1_3_3_57_alpha_break", ("cot_LE",)),
 }
 
 #: the polynomial fit of figure 4.1.5.2-53A (Digital DATCOM FIG53A), in suction_tables.json

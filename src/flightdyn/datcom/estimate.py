@@ -87,6 +87,8 @@ def datcom_derivatives(geometry: AircraftGeometry, condition: FlightCondition,
                        tail_body_radius: float | None = None,
                        experimental: dict | None = None,
                        wing_cm0: float = 0.0, deck_chord: float | None = None,
+                       planform_type: int = 1,
+                       alpha_schedule: tuple[float, ...] | None = None,
                        name: str | None = None, title: str | None = None) -> DatcomResult:
     """Estimate the complete non-dimensional derivative set (module docstring).
 
@@ -109,7 +111,10 @@ def datcom_derivatives(geometry: AircraftGeometry, condition: FlightCondition,
     ``wing_cm0`` (the wing's zero-lift C_m on S and c) and
     ``deck_chord`` (a deck's CBARR in the deck's own length unit) enter the wing's C_n_beta
     as Digital DATCOM's SUBLAT takes it (``aero.datcom_variant = "digital"``,
-    :mod:`flightdyn.datcom.wing_sideslip`).
+    :mod:`flightdyn.datcom.wing_sideslip`). ``planform_type`` (a deck's wing TYPE: 1
+    straight tapered, 2 double delta, 3 cranked) and ``alpha_schedule`` (its ALSCHD [rad])
+    give a two-panel wing alone its lift curve of DATCOM 4.1.3.3 as Digital DATCOM evaluates
+    it (``"digital"``, :mod:`flightdyn.datcom.lift_curve`).
     """
     ctx = DatcomContext.build(geometry, condition, mass, aero, CL=CL, CD0_wing=CD0_wing,
                               alpha_given=alpha_given,
@@ -118,7 +123,9 @@ def datcom_derivatives(geometry: AircraftGeometry, condition: FlightCondition,
                               wing_body_radius=wing_body_radius,
                               tail_body_radius=tail_body_radius,
                               experimental=experimental)
-    ctx = replace(ctx, wing_cm0=float(wing_cm0), deck_chord=deck_chord)
+    ctx = replace(ctx, wing_cm0=float(wing_cm0), deck_chord=deck_chord,
+                  planform_type=int(planform_type),
+                  alpha_schedule=tuple(alpha_schedule) if alpha_schedule else None)
     ctx = longitudinal_derivatives(ctx)      # CL_alpha ... Cm_alphadot
     elevator(ctx)                            # CL_de, Cm_de
     ctx = replace(ctx, fin=fin_terms(ctx))

@@ -131,6 +131,8 @@ def _estimate_deck(inp: DatcomInput, mach_index: int, altitude_index: int | None
                                  experimental=_experimental_data(inp, mach_index),
                                  wing_cm0=_wing_cm0(inp)[0],
                                  deck_chord=g.reference_geometry().c / DIM_UNITS[inp.dim],
+                                 planform_type=wgp.get("type", 1),
+                                 alpha_schedule=tuple(inp.alphas) or None,
                                  name=inp.caseid or "deck case",
                                  title=inp.caseid or "Digital DATCOM deck case")
     notes = [f"deck case at Mach {mach:g}, altitude {alt:g} m (ISA), C_L = {CL:.4g}"] + drag_notes

@@ -216,7 +216,7 @@ def wing_rate_factor(ctx: DatcomContext) -> RateFactor:
     rw: list[str] = []
     a_wing = lf.wb["a_e"] if lf.wb is not None else lf.a_w  # per rad, on S
     x_w = tr.alpha_e + w.incidence - aero.alpha_zero_lift   # wing angle from zero lift
-    CL_wa = a_wing * x_w                                     # wing-alone C_L on S
+    CL_wa = wing_alone_lift(ctx)                             # wing-alone C_L on S
     CL_own = CL_wa * S / w.area
     twist_term = 0.0
     if aero.le_radius is not None:

@@ -57,6 +57,11 @@ def lift_and_downwash(ctx: DatcomContext) -> WingTailLift:
     S, c, M, A, lam, L_c2, L_c4 = ctx.S, ctx.c, ctx.M, ctx.A, ctx.lam, ctx.L_c2, ctx.L_c4
     a_w = lift.lift_curve_slope(A, L_c2, M, aero.section_lift_slope) * w.area / S
     a_w0 = lift.lift_curve_slope(A, L_c2, 0.0, aero.section_lift_slope) * w.area / S
+    curve = _two_panel_curve(ctx)
+    curve_alpha = curve_lift = None
+    if curve is not None:
+        curve_alpha, a_w, curve_src, curve_warn = curve
+        curve_lift = _trim_lift(ctx)
     k_wb = lift.wing_body_factor(f.equivalent_diameter, w.span) if f is not None else 1.0
     tail_cl = aero.tail_section_lift_slope or aero.section_lift_slope
     fin_cl = aero.fin_section_lift_slope or tail_cl
@@ -110,13 +115,48 @@ def lift_and_downwash(ctx: DatcomContext) -> WingTailLift:
                   "(Helmbold/DATCOM 4.1.3.2, course eq. 6.32)")
         ctx.put("CL_alpha", {"wing_body": a_wb, "horizontal_tail": tail_lift},
                 "wing-body + tail", wb_src + "; " + tail_src)
+    elif curve is not None:
+        ctx.put("CL_alpha", {"wing_body": a_wb, "horizontal_tail": tail_lift},
+                "wing lift curve (DATCOM 4.1.3.3) + tail",
+                f"{curve_src} (wing angle {math.degrees(curve_alpha):.3f} deg); " + tail_src,
+                curve_warn)
     else:
         ctx.put("CL_alpha", {"wing_body": a_wb, "horizontal_tail": tail_lift},
                 "wing-body + tail", "course eq. 6.30-6.32 (Helmbold/DATCOM 4.1.3.2), K_WB eq. "
                 "6.31 (wing_body_lift = 'course'); " + tail_src)
     CLa = ctx.out["CL_alpha"].value
     return WingTailLift(a_w, a_w0, k_wb, tail_cl, fin_cl, eta_h, a_h, S_h, de, tail_lift, wb,
-                        a_wb, CLa, x_ac_h, eps)
+                        a_wb, CLa, x_ac_h, eps, curve_alpha, curve_lift)
+
+
+def _two_panel_curve(ctx: DatcomContext) -> tuple[float, float, str, tuple] | None:
+    """A two-panel wing alone (a deck's TYPE 2 or 3 without a body, ``datcom_variant =
+    "digital"``) on Digital DATCOM's lift curve of DATCOM 4.1.3.3
+    (:func:`~flightdyn.datcom.lift_curve.two_panel_lift_curve`): (the wing's angle [rad],
+    the slope there [per rad, on S], source, warnings) at the trim lift (or at the given
+    alpha). None where it does not apply."""
+    if (ctx.aero.datcom_variant != "digital" or ctx.planform_type not in (2, 3)
+            or ctx.f is not None or not ctx.alpha_schedule or len(ctx.w.panels) != 2):
+        return None
+    if ctx.M >= 0.7:
+        ctx.general.append("two-panel wing: figure 4.1.3.3-56's curves for M >= 0.7 are not "
+                           "digitised; the lift is linear (DATCOM 4.1.3.2)")
+        return None
+    from .lift_curve import two_panel_lift_curve
+    w = ctx.w
+    try:
+        curve = two_panel_lift_curve(w, ctx.planform_type, ctx.S, ctx.M,
+                                     ctx.aero.section_lift_slope,
+                                     [a + w.incidence for a in ctx.alpha_schedule])
+    except ValueError as exc:
+        ctx.general.append(f"two-panel wing lift curve not used: {exc}")
+        return None
+    if ctx.alpha_given:
+        al = ctx.condition.alpha + w.incidence
+        slope = float(np.interp(al, curve.alphas, curve.slopes))
+    else:
+        al, slope = curve.slope_at_lift(_trim_lift(ctx))
+    return al, slope, curve.source, curve.warnings
 
 
 def _experimental(ctx: DatcomContext, key: str, estimate: float) -> tuple[float | None, str]:
@@ -185,6 +225,8 @@ def trim_and_drag(ctx: DatcomContext) -> Trim:
     CL = _trim_lift(ctx)
     if ctx.alpha_given:
         alpha_e = condition.alpha
+    elif ctx.lift.curve_alpha is not None:        # on Digital's lift curve (DATCOM 4.1.3.3)
+        alpha_e = ctx.lift.curve_alpha - w.incidence
     else:
         alpha_e = CL / CLa - w.incidence + aero.alpha_zero_lift
     if abs(alpha_e) > math.radians(10.0):
@@ -233,6 +275,19 @@ def static_stability(ctx: DatcomContext) -> AeroCentre:
     if cma_exp is not None:
         ctx.put("Cm_alpha", {"wing_body": cma_exp, "horizontal_tail": tail_cm},
                 "wing-body (experimental) + tail", cma_src + "; tail course eq. 6.38-6.40")
+    elif wb is None and lf.curve_alpha is not None:
+        # a two-panel wing alone on Digital's lift curve: its two panels' a.c. (DATCOM
+        # 4.1.4.3 as CMALPH, wing_sideslip.two_panel_ac)
+        from .wing_sideslip import two_panel_ac
+        x_ac2, wb_warn = two_panel_ac(ctx)
+        ctx.put("Cm_alpha", {"wing_body": a_wb * (x_cg - x_ac2) / c, "body": body_cma,
+                             "horizontal_tail": tail_cm},
+                "C_L_alpha (x_cg - x_ac)/c, two-panel a.c.", "DATCOM 4.1.4.3 as Digital "
+                "DATCOM's CMALPH: the a.c. of the two panels (figures 4.1.4.2-26A/B, each "
+                f"panel's weighted by its lift) at {x_ac2:.4g} m, with the slope of the wing's "
+                "lift curve (DATCOM 4.1.3.3); the centre of pressure's travel with alpha "
+                "(CMALPH's figures 4.1.4.3-21A to -24B) is not modelled; datcom_variant "
+                "'digital'; tail course eq. 6.38-6.40", wb_warn)
     elif wb is None:
         # Cm_alpha = C_L_alpha,WB (h - h0) - eta V_H a_h (1 - d eps/d alpha) (course eq.
         # 6.38-6.40)

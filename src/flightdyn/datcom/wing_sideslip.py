@@ -52,8 +52,11 @@ def equivalent_sweep(w: LiftingSurface, frac: float) -> float:
 def wing_alone_lift(ctx: DatcomContext) -> float:
     """Digital DATCOM's wing-alone lift coefficient on S at the trim alpha: the wing-alone
     lift slope (with the DATCOM wing-body, the exposed panel's C_L_alpha,e S_e/S, Digital's
-    DYN(45)) times the wing's angle from zero lift."""
+    DYN(45)) times the wing's angle from zero lift; a two-panel wing alone on Digital's lift
+    curve (:mod:`flightdyn.datcom.lift_curve`) its lift there."""
     w, lf = ctx.w, ctx.lift
+    if lf.curve_lift is not None:
+        return lf.curve_lift
     a_wing = lf.wb["a_e"] if lf.wb is not None else lf.a_w        # per rad, on S
     return a_wing * (ctx.trim.alpha_e + w.incidence - ctx.aero.alpha_zero_lift)
 
