@@ -35,13 +35,11 @@ _TWO_PANEL = ("two-panel planform (cranked TYPE 3, double delta TYPE 2): Digital
 _NONLINEAR_LIFT = ("Digital prints the local slope of its non-linear C_L(alpha) and C_m(alpha) "
                    "(DATCOM 4.1.3.3, 4.1.4.3 with the section's camber and CLMAX); flightdyn's "
                    "lift and moment are linear in alpha")
-_CMA_ALPHA = ("C_m_alpha constant in alpha where Digital's varies: its CMA is the local slope "
-              "of C_m(alpha) with the non-linear wing-body lift and the downwash varying with "
-              "alpha (DATCOM 4.3.2.1, 4.4.1; issue 16 item 6)")
-_CMA_WB = ("wing-body C_m_alpha varying with alpha (DATCOM 4.1.4.3, 4.2.2.1): Digital's "
-           "wing-alone CMA (its centre of pressure of figures 4.1.4.3-21A to -24B) and "
-           "body-alone CMA (viscous crossflow) change with alpha, flightdyn's are constant; "
-           "at alpha 0 they agree within 4 %")
+_CMA_ALPHA = ("C_m_alpha at alpha 4 deg with the tail: Digital's tail term grows with alpha "
+              "through its wake's dynamic pressure (DATCOM 4.4.1, its DYPRLS: Q/QINF 0.909 at "
+              "alpha 0, 0.995 at 4 deg) and the slope of its downwash table over the "
+              "schedule (0.572 at 4 deg against flightdyn's 0.603); flightdyn takes q_H/q_inf "
+              "= 1 and the local slope; the wing-body part agrees (issue 16 item 6)")
 _ALPHA0_P = ("Digital's printed alpha = 0 row of C_Y_p and C_n_p is its value at the schedule's "
              "previous angle, -2 deg (flightdyn's DATCOM 7.1.2.1, 7.1.2.3 and 7.4.2.1, 7.4.2.3 "
              "at -2 deg give it within 2 %; at alpha = 0 both the fin term and the wing's K "
@@ -59,9 +57,11 @@ _CNP_WING = ("wing C_n_p (DATCOM 7.1.2.3) at C_L 0.125: 9 % above Digital's; the
 KNOWN: tuple[tuple, ...] = (
     (r"ex2", {2, 3}, {0.6}, {"CL_alpha", "Cm_alpha"}, None, _TWO_PANEL),
     (r"ex2", {1}, {0.6}, {"CL_alpha", "Cm_alpha"}, {2.0, 4.0}, _NONLINEAR_LIFT),
-    (r"ex3_damp|ex8_damp", {1}, {0.6}, {"Cm_alpha"}, {2.0, 4.0}, _CMA_ALPHA),
-    (r"ex7_damp", {1}, {0.6}, {"Cm_alpha"}, {4.0}, _CMA_ALPHA),
-    (r"ex5|ex6", {1}, {0.6}, {"Cm_alpha"}, {2.0, 4.0}, _CMA_WB),
+    (r"ex3_damp|ex8_damp", {1}, {0.6}, {"Cm_alpha"}, {4.0}, _CMA_ALPHA),
+    (r"ex7_damp", {1}, {0.6}, {"Cm_alpha"}, {0.0, 2.0}, _EXPR + " (C_L of $EXPR01 CLWB: "
+     "flightdyn runs at the printed C_L, so at a larger alpha, where the wing's centre of "
+     "pressure and the body's crossflow of DATCOM 4.1.4.3 and 4.2.2.1 have moved further; "
+     "Digital's C_m_alpha is ex8's, at the schedule's alpha)"),
     (r"ex3_damp|ex8_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, {0.0}, _ALPHA0_P),
     (r"ex7_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, None, _EXPR + " (C_L of $EXPR01 CLWB: "
      "flightdyn runs at the printed C_L, so at a larger alpha; Digital's C_Y_p and C_n_p "

@@ -109,6 +109,31 @@ def _body_alone(f, S: float, c: float, x_cg: float):
             "S_base": max(float(Sx[-1]), 0.3 * Smax), "x_m": xm, "length": L}
 
 
+def _body_crossflow_cma(f, S: float, c: float, x_cg: float, alpha: float, M: float
+                        ) -> tuple[float, str, list[str]]:
+    """The body's viscous-crossflow part of C_m_alpha [1/rad] at ``alpha`` (DATCOM 4.2.2.1,
+    as Digital DATCOM's BODYRT): C_m = -2 sin(alpha)|sin(alpha)| eta c_dc
+    integral_x0^l r (x - x_m) dx / (S c) aft of x0, where the slender-body lift ends
+    (:func:`_body_alone`), r the half width, x_m the cg; eta from figure 4.2.1.2-35A at the
+    fineness l/d_max, c_dc from figure 4.2.1.2-35B at M |sin alpha|; its local slope is
+    -4 |sin alpha| cos(alpha) eta c_dc (integral)/(S c) (c_dc taken constant over the
+    step). Returns (the slope, a phrase, warnings)."""
+    b = _body_alone(f, S, c, x_cg)
+    L, x0, xm = b["length"], b["x0"], b["x_m"]
+    xx = np.linspace(x0, L, 401)
+    r = 0.5 * np.asarray(f.width_at(xx))
+    integral = float(np.trapezoid(r * (xx - xm), xx))
+    fr = L / math.sqrt(4.0 * b["S_max"] / math.pi)
+    eta, w1 = lookup("4.2.1.2-35A", fr)
+    cdc, w2 = lookup("4.2.1.2-35B", M * abs(math.sin(alpha)))
+    k = eta * cdc * integral / (S * c)
+    slope = -4.0 * abs(math.sin(alpha)) * math.cos(alpha) * k
+    how = (f"the body's viscous crossflow {slope:+.4g}/rad at alpha {math.degrees(alpha):.3g} "
+           f"deg (DATCOM 4.2.2.1 as Digital's BODYRT: eta {eta:.3f}, figure 4.2.1.2-35A at "
+           f"l/d {fr:.3g}; c_dc {cdc:.3f}, figure 4.2.1.2-35B; aft of x0 = {x0:.4g} m)")
+    return slope, how, w1 + w2
+
+
 def _wing_body_datcom(w: LiftingSurface, f, S: float, c: float, M: float, cla_sec: float,
                       body_radius: float | None = None):
     """Wing-body lift slope and aerodynamic centre by DATCOM 4.3.1.2 and 4.3.2.1.

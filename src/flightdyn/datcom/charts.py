@@ -17,7 +17,10 @@ term -11) of subroutine CLRDER; and, in ``suction_tables.json``, the wing drag-d
 inputs of subroutine CDRAG (DATCOM 4.1.5.2): the leading-edge suction parameter of figure
 4.1.5.2-53B and the K_W(B) of figure 4.3.1.2-10A as tables, and figure 4.1.5.2-53A, which
 Digital DATCOM codes as a polynomial fit (subroutine FIG53A), as its coefficients, evaluated by
-:func:`suction_parameter_53a`. Labels
+:func:`suction_parameter_53a`; and, in ``cp_tables.json``, the wing's centre of pressure
+with alpha (DATCOM 4.1.4.3, figures 4.1.4.3-21A to -24B-1, subroutine CMALPH) and its
+alpha_CLmax (4.1.3.4-21A, -21B, -22, subroutine WTLIFT), and the body's crossflow factors
+(4.2.1.2-35A, -35B, subroutine BODYRT). Labels
 are Digital DATCOM's (1976 DATCOM figure numbering; its 7.1.2.2 is roll damping).
 
 :func:`lookup` interpolates linearly on the chart's grid (axes sorted ascending) and
@@ -110,6 +113,24 @@ CHARTS = {
     # suction_tables.json (Digital DATCOM CDRAG): drag due to lift with leading-edge suction
     "4.1.5.2-53B": ("suction_tables.json", "fig_4_1_5_2_53B_R", ("Z",)),
     "4.3.1.2-10A": ("suction_tables.json", "fig_4_3_1_2_10A_KWB", ("d_over_b",)),
+    # cp_tables.json (Digital DATCOM CMALPH, WTLIFT): the wing's centre of pressure with
+    # alpha (DATCOM 4.1.4.3) and its alpha_CLmax (DATCOM 4.1.3.4, high aspect ratio)
+    "4.1.4.3-21A": ("cp_tables.json", "fig_4_1_4_3_21A_xcp1", ("delta_y",)),
+    "4.1.4.3-21B": ("cp_tables.json", "fig_4_1_4_3_21B_C3", ("taper",)),
+    "4.1.4.3-22A": ("cp_tables.json", "fig_4_1_4_3_22A_xcp2", ("aspect_ratio", "C3p1_A_tan_LE")),
+    "4.1.4.3-22B": ("cp_tables.json", "fig_4_1_4_3_22B_stability_index", ("A_tan_LE", "taper")),
+    "4.1.4.3-23A": ("cp_tables.json", "fig_4_1_4_3_23A_dxcp3", ("tan_ratio", "stability_index")),
+    "4.1.4.3-24A": ("cp_tables.json", "fig_4_1_4_3_24A_aspect_ratio_index", ("A_cos_LE", "taper")),
+    "4.1.4.3-24B-1": ("cp_tables.json", "fig_4_1_4_3_24B1_dxcp4",
+                      ("tan_ratio", "aspect_ratio_index")),
+    "4.1.3.4-21A": ("cp_tables.json", "fig_4_1_3_4_21A_CLmax_over_clmax",
+                    ("delta_y", "sweep_le_deg")),
+    "4.1.3.4-21B": ("cp_tables.json", "fig_4_1_3_4_21B_dalpha_CLmax", ("delta_y", "sweep_le_deg")),
+    "4.1.3.4-22": ("cp_tables.json", "fig_4_1_3_4_22_dCLmax_mach",
+                   ("sweep_le_deg", "delta_y", "mach")),
+    # the body's viscous crossflow (DATCOM 4.2.1.2, 4.2.2.1; Digital DATCOM BODYRT)
+    "4.2.1.2-35A": ("cp_tables.json", "fig_4_2_1_2_35A_eta", ("fineness",)),
+    "4.2.1.2-35B": ("cp_tables.json", "fig_4_2_1_2_35B_cdc", ("M_sin_alpha",)),
 }
 
 #: the polynomial fit of figure 4.1.5.2-53A (Digital DATCOM FIG53A), in suction_tables.json

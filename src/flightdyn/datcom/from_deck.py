@@ -261,9 +261,18 @@ def _aero_keywords(inp: DatcomInput, mach_index: int, aero_kw: dict) -> dict:
         s = _cl_alpha(inp.section.get(role), mach_index, inp.machs)
         if s is not None:
             kw.setdefault(key, s)
-    leri = (inp.section.get("wing") or {}).get("le_radius")
+    wsec = inp.section.get("wing") or {}
+    leri = wsec.get("le_radius")
     if leri is not None and float(leri) > 0.0:
         kw.setdefault("le_radius", float(leri))
+    # the section's Delta y and c_lmax (at MACH(i), the last given beyond): the wing's
+    # centre of pressure with alpha (DATCOM 4.1.4.3, flightdyn.datcom.wing_cp)
+    dy, clm = wsec.get("delta_y"), wsec.get("cl_max")
+    if isinstance(clm, (tuple, list)):
+        clm = clm[min(mach_index, len(clm) - 1)] if clm else None
+    if dy is not None and clm is not None and float(dy) > 0.0 and float(clm) > 0.0:
+        kw.setdefault("section_delta_y", float(dy))
+        kw.setdefault("section_cl_max", float(clm))
     return kw
 
 

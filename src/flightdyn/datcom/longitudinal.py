@@ -26,9 +26,10 @@ import numpy as np
 from ..errors import InputError
 from ..estimation import lift
 from ._context import AeroCentre, DatcomContext, Trim, WingTailLift
-from .body import _body_alone, _wing_body_datcom, body_pitch_rate, body_pitching_moment
+from .body import _body_alone, _body_crossflow_cma, _wing_body_datcom, body_pitch_rate, body_pitching_moment
 from .downwash import exposed_tail, tail_vortex_downwash
 from .planform import _sweep, _wing_cmq, a_h_ratio, wing_aerodynamic_centre
+from .wing_cp import wing_cma_change
 
 
 def longitudinal_derivatives(ctx: DatcomContext) -> DatcomContext:
@@ -282,14 +283,36 @@ def _digital_wing_body_moment(ctx: DatcomContext, parts: dict, tail_cm: float,
     x_cg, c = ctx.x_cg, ctx.c
     body = _body_alone(ctx.f, ctx.S, c, x_cg)["Cma"]
     wing = sum(a * (x_cg - x) / c for k, (a, x) in parts.items() if k != "nose")
-    ctx.put("Cm_alpha", {"wing_body": wing, "body": body, "horizontal_tail": tail_cm},
+    comps = {"wing_body": wing, "body": body, "horizontal_tail": tail_cm}
+    cp_how = "the wing's centre of pressure fixed (no section DELTAY and CLMAX)"
+    aero, wb = ctx.aero, ctx.lift.wb
+    cross, cross_how, w = _body_crossflow_cma(ctx.f, ctx.S, c, x_cg, ctx.trim.alpha_e, ctx.M)
+    comps["body"] += cross
+    wb_warn += w
+    if aero.section_delta_y is not None and aero.section_cl_max is not None:
+        # DATCOM 4.1.4.3: the exposed wing's centre of pressure moving with alpha, times
+        # K_W(B) as the wing's lift in the body
+        alpha_w = ctx.trim.alpha_e + ctx.w.incidence
+        d, how, w = wing_cma_change(wb["exposed"], ctx.S, wb["a_e"], wb["xr_e_mac"], x_cg, c,
+                                    alpha_w, aero.alpha_zero_lift, ctx.M,
+                                    aero.section_delta_y, aero.section_cl_max)
+        wb_warn += w
+        if d is None:
+            cp_how = how
+        else:
+            comps["wing_body"] += wb["K_WB"] * d
+            cp_how = (f"plus K_W(B) times the exposed wing's C_m_alpha change with alpha, "
+                      f"{wb['K_WB'] * d:+.4g}/rad, from its centre of pressure (DATCOM "
+                      f"4.1.4.3, figures 4.1.4.3-21A to -24B-1, as Digital's CMALPH: {how})")
+    ctx.put("Cm_alpha", comps,
             "body alone + wing in body + body due to wing + tail",
             "DATCOM 4.3.2.1 as Digital DATCOM builds it (datcom_variant 'digital'): the "
             f"body-alone C_m_alpha {body:.4g}/rad (DATCOM 4.2.2.1, slender body about the cg), "
             f"the wing in the body at the exposed MAC quarter chord "
             f"({parts['wing_in_body'][1]:.4g} m) and the body due to the wing at x' "
-            f"({parts['body_due_to_wing'][1]:.4g} m, figures 4.3.2.1-36B/-37); tail course "
-            "eq. 6.38-6.40", wb_warn)
+            f"({parts['body_due_to_wing'][1]:.4g} m, figures 4.3.2.1-36B/-37), {cp_how}; "
+            f"{cross_how}; "
+            "tail course eq. 6.38-6.40", wb_warn)
 
 
 # ------------------------------------------------------------------ speed derivatives

@@ -65,6 +65,12 @@ class AeroInputs:
     section_lift_slope, tail_section_lift_slope : float
         Incompressible section lift-curve slopes of the wing and tail [1/rad]
         (default 2 pi, thin-aerofoil theory).
+    section_delta_y, section_cl_max : float, optional
+        DATCOM method, ``datcom_variant = "digital"``: the wing section's leading-edge
+        sharpness parameter Delta y (percent chord) and maximum lift coefficient (a deck's
+        DELTAY and CLMAX). With both, the wing's C_m_alpha varies with alpha through the
+        centre of pressure of DATCOM 4.1.4.3 and the alpha_CLmax of DATCOM 4.1.3.4
+        (:mod:`flightdyn.datcom.wing_cp`).
     fin_section_lift_slope : float, optional
         Incompressible section lift-curve slope of the fin [1/rad] (DATCOM method; default the
         tail's).
@@ -172,6 +178,8 @@ class AeroInputs:
     flap_span: tuple[float, float] | None = None
     spoiler: dict | None = None
     le_radius: float | None = None
+    section_delta_y: float | None = None
+    section_cl_max: float | None = None
     elevator_span: tuple[float, float] | None = None
     tail_section: str | None = None
     elevator_section: dict | None = None
@@ -219,6 +227,9 @@ def _check_slopes_and_fractions(self: "AeroInputs", put: Callable[[str, Any], No
             raise InputError(f"the leading-edge radius is a fraction of the chord in "
                              f"(0, 0.5), got {v!r}", field="aero.le_radius")
         put("le_radius", v)
+    for k in ("section_delta_y", "section_cl_max"):
+        if getattr(self, k) is not None:
+            put(k, positive(f"aero.{k}", getattr(self, k)))
 
 
 def _check_controls(self: "AeroInputs", put: Callable[[str, Any], None]) -> None:
