@@ -58,10 +58,6 @@ KNOWN: tuple[tuple, ...] = (
     (r"ex2", {2, 3}, {0.6}, {"CL_alpha", "Cm_alpha"}, None, _TWO_PANEL),
     (r"ex2", {1}, {0.6}, {"CL_alpha", "Cm_alpha"}, {2.0, 4.0}, _NONLINEAR_LIFT),
     (r"ex3_damp|ex8_damp", {1}, {0.6}, {"Cm_alpha"}, {4.0}, _CMA_ALPHA),
-    (r"ex7_damp", {1}, {0.6}, {"Cm_alpha"}, {0.0, 2.0}, _EXPR + " (C_L of $EXPR01 CLWB: "
-     "flightdyn runs at the printed C_L, so at a larger alpha, where the wing's centre of "
-     "pressure and the body's crossflow of DATCOM 4.1.4.3 and 4.2.2.1 have moved further; "
-     "Digital's C_m_alpha is ex8's, at the schedule's alpha)"),
     (r"ex3_damp|ex8_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, {0.0}, _ALPHA0_P),
     (r"ex7_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, None, _EXPR + " (C_L of $EXPR01 CLWB: "
      "flightdyn runs at the printed C_L, so at a larger alpha; Digital's C_Y_p and C_n_p "

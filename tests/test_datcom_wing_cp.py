@@ -120,3 +120,12 @@ def test_low_aspect_ratio_and_two_panel_wings_stay_linear():
         d, how, _ = wing_cma_change(w, w.area, 3.0, 0.6, w.x_apex + w.panels[0].root_chord,
                                     w.mac, math.radians(4.0), 0.0, 0.6, 1.3, 0.82)
         assert d is None and "kept linear" in how
+
+
+def test_experimental_wing_body_lift_sets_the_moments_alpha():
+    # ex7's $EXPR01 CLWB is 0.204 at alpha 0 and 0.330 at 2 deg: at the trim C_L 0.267
+    # (halfway) the moment's change with alpha is taken at 1 deg, not at C_L/C_L_alpha
+    p = DIGITAL / "ex7_damp.inp"
+    res, _ = estimate_deck_file(p, case=1, mach_index=0, CL=0.267)
+    src = res.derivatives["Cm_alpha"].source
+    assert "the moment's alpha 1 deg" in src and "CLWB" in src

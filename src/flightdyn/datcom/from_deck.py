@@ -140,17 +140,19 @@ def _estimate_deck(inp: DatcomInput, mach_index: int, altitude_index: int | None
 def _experimental_data(inp: DatcomInput, mach_index: int) -> dict | None:
     """The wing-body slopes CLAWB, CMAWB of the case's $EXPRnn, nn the Mach number's index
     (Digital DATCOM's experimental data, one namelist per Mach number), per rad: one value,
-    or one per ALSCHD angle. Digital substitutes them for its estimates; None without."""
+    or one per ALSCHD angle, and its wing-body lift CLWB per ALSCHD angle (``CL_wb``).
+    Digital substitutes them for its estimates; None without."""
     case = inp.case
     if case is None:
         return None
     nl = f"EXPR{mach_index + 1:02d}"
     per = 180.0 / math.pi if inp.deriv_unit == "deg" else 1.0
     out = {}
-    for var, key in (("CLAWB", "CLa_wb"), ("CMAWB", "Cma_wb")):
+    for var, key, k in (("CLAWB", "CLa_wb", per), ("CMAWB", "Cma_wb", per),
+                        ("CLWB", "CL_wb", 1.0)):
         v = case.get(nl, var)
         if v is not None and v.data:
-            out[key] = (tuple(inp.alphas), tuple(float(x) * per for x in v.data),
+            out[key] = (tuple(inp.alphas), tuple(float(x) * k for x in v.data),
                         f"${nl} {var} (line {v.line})")
     return out or None
 

@@ -286,13 +286,14 @@ def _digital_wing_body_moment(ctx: DatcomContext, parts: dict, tail_cm: float,
     comps = {"wing_body": wing, "body": body, "horizontal_tail": tail_cm}
     cp_how = "the wing's centre of pressure fixed (no section DELTAY and CLMAX)"
     aero, wb = ctx.aero, ctx.lift.wb
-    cross, cross_how, w = _body_crossflow_cma(ctx.f, ctx.S, c, x_cg, ctx.trim.alpha_e, ctx.M)
+    alpha_m, alpha_how = _moment_alpha(ctx)
+    cross, cross_how, w = _body_crossflow_cma(ctx.f, ctx.S, c, x_cg, alpha_m, ctx.M)
     comps["body"] += cross
     wb_warn += w
     if aero.section_delta_y is not None and aero.section_cl_max is not None:
         # DATCOM 4.1.4.3: the exposed wing's centre of pressure moving with alpha, times
         # K_W(B) as the wing's lift in the body
-        alpha_w = ctx.trim.alpha_e + ctx.w.incidence
+        alpha_w = alpha_m + ctx.w.incidence
         d, how, w = wing_cma_change(wb["exposed"], ctx.S, wb["a_e"], wb["xr_e_mac"], x_cg, c,
                                     alpha_w, aero.alpha_zero_lift, ctx.M,
                                     aero.section_delta_y, aero.section_cl_max)
@@ -311,8 +312,28 @@ def _digital_wing_body_moment(ctx: DatcomContext, parts: dict, tail_cm: float,
             f"the wing in the body at the exposed MAC quarter chord "
             f"({parts['wing_in_body'][1]:.4g} m) and the body due to the wing at x' "
             f"({parts['body_due_to_wing'][1]:.4g} m, figures 4.3.2.1-36B/-37), {cp_how}; "
-            f"{cross_how}; "
+            f"{cross_how}{alpha_how}; "
             "tail course eq. 6.38-6.40", wb_warn)
+
+
+def _moment_alpha(ctx: DatcomContext) -> tuple[float, str]:
+    """The angle of attack [rad] of the wing-body moment's change with alpha: the trim
+    alpha, or, when the deck gives its experimental wing-body lift C_L,WB(alpha) ($EXPRnn
+    CLWB), the angle at which that lift equals the trim C_L (on its rising part), since
+    Digital DATCOM's moment is at its schedule's angle while that C_L carries the measured
+    lift. Returns (alpha, a phrase: empty for the trim alpha)."""
+    exp = (ctx.experimental or {}).get("CL_wb")
+    if exp is None or len(exp[1]) < 2:
+        return ctx.trim.alpha_e, ""
+    alphas, values, card = exp
+    n = min(len(alphas), len(values))
+    top = int(np.argmax(values[:n])) + 1
+    a, v = np.asarray(alphas[:top]), np.asarray(values[:top])
+    if top < 2 or np.any(np.diff(v) <= 0.0):
+        return ctx.trim.alpha_e, ""
+    alpha = float(np.interp(ctx.trim.CL, v, a))
+    return alpha, (f"; the moment's alpha {math.degrees(alpha):.3g} deg, where the "
+                   f"experimental wing-body lift {card} is the trim C_L {ctx.trim.CL:.4g}")
 
 
 # ------------------------------------------------------------------ speed derivatives
