@@ -48,7 +48,7 @@ def test_alpha_clmax_by_the_high_aspect_ratio_method():
     # (22 at Delta y 2, M 0.6), Delta alpha 9.76 - 0.125 * 2.33 deg (21B between 1.2 and 2)
     L = math.atan(1.1357)
     cla = 3.24                                   # any slope per rad on the wing's own area
-    got, _ = alpha_clmax(3.7, L, 0.6, cla, 0.82, 1.3, 0.0)
+    got, _ = alpha_clmax(L, 0.6, cla, 0.82, 1.3, 0.0)
     ratio = 1.15 + 0.04 * (math.degrees(L) - 45.0) / 5.0
     dcl = -0.10 + 0.08 * (math.degrees(L) - 40.0) / 20.0
     da12 = 8.7 + (10.15 - 8.7) * (math.degrees(L) - 45.0) / 5.0

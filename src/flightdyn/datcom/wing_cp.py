@@ -59,15 +59,14 @@ def _chart_quadratic(figure: str, x: float, other: float) -> tuple[float, list[s
     return y, warnings
 
 
-def alpha_clmax(A: float, sweep_le: float, M: float, cla_own: float, cl_max: float,
-                delta_y: float, alpha0: float) -> tuple[float, list[str]]:
+def alpha_clmax(sweep_le: float, M: float, cla_own: float, cl_max: float, delta_y: float,
+                alpha0: float) -> tuple[float, list[str]]:
     """alpha_CLmax [rad] of a high-aspect-ratio wing by DATCOM 4.1.3.4 (as Digital DATCOM's
     WTLIFT): C_Lmax = (C_Lmax/c_lmax)(Delta y, L_LE) c_lmax + Delta C_Lmax(L_LE, Delta y, M)
     (figures 4.1.3.4-21A, -22) and alpha_CLmax = C_Lmax/C_L_alpha + alpha_0 + Delta
     alpha_CLmax(Delta y, L_LE) (figure 4.1.3.4-21B); ``cla_own`` the wing's lift slope on
-    its own area [1/rad], ``cl_max`` the section's, ``delta_y`` in percent chord. ``A`` is
-    not used (the charts are for high aspect ratio)."""
-    del A
+    its own area [1/rad], ``cl_max`` the section's, ``delta_y`` in percent chord; the
+    charts are for high aspect ratio (the caller checks it)."""
     L = math.degrees(sweep_le)
     ratio, w1 = lookup("4.1.3.4-21A", delta_y, L)
     dcl, w2 = lookup("4.1.3.4-22", L, delta_y, M)
@@ -143,7 +142,7 @@ def wing_cma_change(wing, S: float, a_S: float, xac: float, x_ref: float, c: flo
     if not 2.0 <= acos <= 6.0:
         return None, (f"A cos L_LE = {acos:.3g} outside 2 to 6: C_m_alpha kept linear "
                       "(DATCOM 4.1.4.3 as Digital's CMALPH applies it)"), []
-    am, warnings = alpha_clmax(A, L, M, a_S * S / wing.area, cl_max, delta_y, alpha0)
+    am, warnings = alpha_clmax(L, M, a_S * S / wing.area, cl_max, delta_y, alpha0)
     if abs(alpha) >= am:
         return None, (f"alpha {math.degrees(alpha):.3g} deg beyond the wing's alpha_CLmax "
                       f"{math.degrees(am):.3g} deg: C_m_alpha kept linear"), warnings
