@@ -26,7 +26,8 @@ import numpy as np
 from ..errors import InputError
 from ..estimation import lift
 from ._context import AeroCentre, DatcomContext, Trim, WingTailLift
-from .body import _body_alone, _body_crossflow_cma, _wing_body_datcom, body_pitch_rate, body_pitching_moment
+from .body import (_body_alone, _body_crossflow_cma, _wing_body_datcom, body_pitch_rate,
+                   body_pitching_moment)
 from .downwash import exposed_tail, tail_vortex_downwash
 from .planform import _sweep, _wing_cmq, a_h_ratio, wing_aerodynamic_centre
 from .wing_cp import wing_cma_change
@@ -279,7 +280,11 @@ def _digital_wing_body_moment(ctx: DatcomContext, parts: dict, tail_cm: float,
     wing K_B(W) C_L_alpha,e at x' (DATCOM 4.3.2.1, figures 4.3.2.1-36B/-37), and the tail.
     On sample problem 5 this reproduces Digital's printed wing-body CMA at alpha 0 within
     4 % (-1.80e-3 against -1.856e-3 per deg), where the nose term with Multhopp's afterbody
-    gives -1.51e-3."""
+    gives -1.51e-3. Its change with alpha (at :func:`_moment_alpha`): the body's viscous
+    crossflow of DATCOM 4.2.2.1 (:func:`~flightdyn.datcom.body._body_crossflow_cma`) and,
+    with the section's DELTAY and CLMAX, K_W(B) times the exposed wing's change by its
+    centre of pressure of DATCOM 4.1.4.3 (:func:`~flightdyn.datcom.wing_cp.wing_cma_change`),
+    as Digital's BODYRT and CMALPH."""
     x_cg, c = ctx.x_cg, ctx.c
     body = _body_alone(ctx.f, ctx.S, c, x_cg)["Cma"]
     wing = sum(a * (x_cg - x) / c for k, (a, x) in parts.items() if k != "nose")
