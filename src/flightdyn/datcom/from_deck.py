@@ -142,17 +142,19 @@ def _estimate_deck(inp: DatcomInput, mach_index: int, altitude_index: int | None
 def _experimental_data(inp: DatcomInput, mach_index: int) -> dict | None:
     """The wing-body slopes CLAWB, CMAWB of the case's $EXPRnn, nn the Mach number's index
     (Digital DATCOM's experimental data, one namelist per Mach number), per rad: one value,
-    or one per ALSCHD angle. Digital substitutes them for its estimates; None without."""
+    or one per ALSCHD angle, and its wing-body lift CLWB per ALSCHD angle (``CL_wb``).
+    Digital substitutes them for its estimates; None without."""
     case = inp.case
     if case is None:
         return None
     nl = f"EXPR{mach_index + 1:02d}"
     per = 180.0 / math.pi if inp.deriv_unit == "deg" else 1.0
     out = {}
-    for var, key in (("CLAWB", "CLa_wb"), ("CMAWB", "Cma_wb")):
+    for var, key, k in (("CLAWB", "CLa_wb", per), ("CMAWB", "Cma_wb", per),
+                        ("CLWB", "CL_wb", 1.0)):
         v = case.get(nl, var)
         if v is not None and v.data:
-            out[key] = (tuple(inp.alphas), tuple(float(x) * per for x in v.data),
+            out[key] = (tuple(inp.alphas), tuple(float(x) * k for x in v.data),
                         f"${nl} {var} (line {v.line})")
     return out or None
 
@@ -263,9 +265,18 @@ def _aero_keywords(inp: DatcomInput, mach_index: int, aero_kw: dict) -> dict:
         s = _cl_alpha(inp.section.get(role), mach_index, inp.machs)
         if s is not None:
             kw.setdefault(key, s)
-    leri = (inp.section.get("wing") or {}).get("le_radius")
+    wsec = inp.section.get("wing") or {}
+    leri = wsec.get("le_radius")
     if leri is not None and float(leri) > 0.0:
         kw.setdefault("le_radius", float(leri))
+    # the section's Delta y and c_lmax (at MACH(i), the last given beyond): the wing's
+    # centre of pressure with alpha (DATCOM 4.1.4.3, flightdyn.datcom.wing_cp)
+    dy, clm = wsec.get("delta_y"), wsec.get("cl_max")
+    if isinstance(clm, (tuple, list)):
+        clm = clm[min(mach_index, len(clm) - 1)] if clm else None
+    if dy is not None and clm is not None and float(dy) > 0.0 and float(clm) > 0.0:
+        kw.setdefault("section_delta_y", float(dy))
+        kw.setdefault("section_cl_max", float(clm))
     return kw
 
 

@@ -26,9 +26,11 @@ import numpy as np
 from ..errors import InputError
 from ..estimation import lift
 from ._context import AeroCentre, DatcomContext, Trim, WingTailLift
-from .body import _body_alone, _wing_body_datcom, body_pitch_rate, body_pitching_moment
+from .body import (_body_alone, _body_crossflow_cma, _wing_body_datcom, body_pitch_rate,
+                   body_pitching_moment)
 from .downwash import exposed_tail, tail_vortex_downwash
 from .planform import _sweep, _wing_cmq, a_h_ratio, wing_aerodynamic_centre
+from .wing_cp import wing_cma_change
 
 
 def longitudinal_derivatives(ctx: DatcomContext) -> DatcomContext:
@@ -333,18 +335,65 @@ def _digital_wing_body_moment(ctx: DatcomContext, parts: dict, tail_cm: float,
     wing K_B(W) C_L_alpha,e at x' (DATCOM 4.3.2.1, figures 4.3.2.1-36B/-37), and the tail.
     On sample problem 5 this reproduces Digital's printed wing-body CMA at alpha 0 within
     4 % (-1.80e-3 against -1.856e-3 per deg), where the nose term with Multhopp's afterbody
-    gives -1.51e-3."""
+    gives -1.51e-3. Its change with alpha (at :func:`_moment_alpha`): the body's viscous
+    crossflow of DATCOM 4.2.2.1 (:func:`~flightdyn.datcom.body._body_crossflow_cma`) and,
+    with the section's DELTAY and CLMAX, K_W(B) times the exposed wing's change by its
+    centre of pressure of DATCOM 4.1.4.3 (:func:`~flightdyn.datcom.wing_cp.wing_cma_change`),
+    as Digital's BODYRT and CMALPH."""
     x_cg, c = ctx.x_cg, ctx.c
     body = _body_alone(ctx.f, ctx.S, c, x_cg)["Cma"]
     wing = sum(a * (x_cg - x) / c for k, (a, x) in parts.items() if k != "nose")
-    ctx.put("Cm_alpha", {"wing_body": wing, "body": body, "horizontal_tail": tail_cm},
+    comps = {"wing_body": wing, "body": body, "horizontal_tail": tail_cm}
+    cp_how = "the wing's centre of pressure fixed (no section DELTAY and CLMAX)"
+    aero, wb = ctx.aero, ctx.lift.wb
+    alpha_m, alpha_how = _moment_alpha(ctx)
+    cross, cross_how, w = _body_crossflow_cma(ctx.f, ctx.S, c, x_cg, alpha_m, ctx.M)
+    comps["body"] += cross
+    wb_warn += w
+    if aero.section_delta_y is not None and aero.section_cl_max is not None:
+        # DATCOM 4.1.4.3: the exposed wing's centre of pressure moving with alpha, times
+        # K_W(B) as the wing's lift in the body
+        alpha_w = alpha_m + ctx.w.incidence
+        d, how, w = wing_cma_change(wb["exposed"], ctx.S, wb["a_e"], wb["xr_e_mac"], x_cg, c,
+                                    alpha_w, aero.alpha_zero_lift, ctx.M,
+                                    aero.section_delta_y, aero.section_cl_max)
+        wb_warn += w
+        if d is None:
+            cp_how = how
+        else:
+            comps["wing_body"] += wb["K_WB"] * d
+            cp_how = (f"plus K_W(B) times the exposed wing's C_m_alpha change with alpha, "
+                      f"{wb['K_WB'] * d:+.4g}/rad, from its centre of pressure (DATCOM "
+                      f"4.1.4.3, figures 4.1.4.3-21A to -24B-1, as Digital's CMALPH: {how})")
+    ctx.put("Cm_alpha", comps,
             "body alone + wing in body + body due to wing + tail",
             "DATCOM 4.3.2.1 as Digital DATCOM builds it (datcom_variant 'digital'): the "
             f"body-alone C_m_alpha {body:.4g}/rad (DATCOM 4.2.2.1, slender body about the cg), "
             f"the wing in the body at the exposed MAC quarter chord "
             f"({parts['wing_in_body'][1]:.4g} m) and the body due to the wing at x' "
-            f"({parts['body_due_to_wing'][1]:.4g} m, figures 4.3.2.1-36B/-37); tail course "
-            "eq. 6.38-6.40", wb_warn)
+            f"({parts['body_due_to_wing'][1]:.4g} m, figures 4.3.2.1-36B/-37), {cp_how}; "
+            f"{cross_how}{alpha_how}; "
+            "tail course eq. 6.38-6.40", wb_warn)
+
+
+def _moment_alpha(ctx: DatcomContext) -> tuple[float, str]:
+    """The angle of attack [rad] of the wing-body moment's change with alpha: the trim
+    alpha, or, when the deck gives its experimental wing-body lift C_L,WB(alpha) ($EXPRnn
+    CLWB), the angle at which that lift equals the trim C_L (on its rising part), since
+    Digital DATCOM's moment is at its schedule's angle while that C_L carries the measured
+    lift. Returns (alpha, a phrase: empty for the trim alpha)."""
+    exp = (ctx.experimental or {}).get("CL_wb")
+    if exp is None or len(exp[1]) < 2:
+        return ctx.trim.alpha_e, ""
+    alphas, values, card = exp
+    n = min(len(alphas), len(values))
+    top = int(np.argmax(values[:n])) + 1
+    a, v = np.asarray(alphas[:top]), np.asarray(values[:top])
+    if top < 2 or np.any(np.diff(v) <= 0.0):
+        return ctx.trim.alpha_e, ""
+    alpha = float(np.interp(ctx.trim.CL, v, a))
+    return alpha, (f"; the moment's alpha {math.degrees(alpha):.3g} deg, where the "
+                   f"experimental wing-body lift {card} is the trim C_L {ctx.trim.CL:.4g}")
 
 
 # ------------------------------------------------------------------ speed derivatives
