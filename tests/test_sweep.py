@@ -249,9 +249,9 @@ def test_cli_errors_exit_2_naming_the_flag_and_what_is_valid(args, flag, valid):
     assert f"error: {flag}" in r.output and valid in r.output
 
 
-def test_cli_refuses_a_jsbsim_target_until_its_kind_is_registered():
-    r = CliRunner().invoke(cli, ["sweep", "jsbsim:c172", "--json"])
-    assert r.exit_code == 2 and "not yet a sweep target" in r.output
+def test_cli_jsbsim_target_needs_its_flight_condition():
+    r = CliRunner().invoke(cli, ["sweep", "jsbsim:c172x", "--json"])
+    assert r.exit_code == 2 and "give --altitude and --speed" in r.output
 
 
 def test_cli_plot_and_parquet(tmp_path):

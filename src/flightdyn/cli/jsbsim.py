@@ -58,19 +58,12 @@ def _weight(text: str) -> float:
 
 def _condition(text: str) -> tuple[float, float]:
     """(gamma, bank) [rad] from trim's --condition words (level, climb, descent, turn:BANK)."""
-    from ..eom.trim import CoordinatedTurn, StraightFlight, parse_condition
+    from ..jsbsim.target import condition_angles
     try:
-        cond = parse_condition(text)
+        return condition_angles(text)
     except InputError as exc:
-        raise UsageProblem(f"--condition: {exc.message}") from None
-    if isinstance(cond, StraightFlight):
-        return cond.gamma, 0.0
-    if isinstance(cond, CoordinatedTurn) and cond.bank is not None and cond.gamma == 0.0:
-        return 0.0, cond.bank
-    raise UsageProblem(f"--condition {text}: a JSBSim aircraft is trimmed by JSBSim in level "
-                       "flight, a climb or descent (climb:GAMMA, descent:GAMMA) or a level "
-                       "turn at a bank angle (turn:BANK); load-factor, turn-rate and pull-up "
-                       "conditions are not JSBSim trims")
+        raise UsageProblem(f"--condition {exc.message}" if exc.message.startswith(text)
+                           else f"--condition: {exc.message}") from None
 
 
 def parse_jsbsim_options(target: str, values: dict):

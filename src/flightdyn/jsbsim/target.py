@@ -11,7 +11,7 @@ from ..errors import InputError
 from .linearize import METHODS, JSBSimLinearization, linearize
 from .session import JSBSimCondition, open_session
 
-__all__ = ["JSBSimOptions", "load"]
+__all__ = ["JSBSimOptions", "load", "condition_angles"]
 
 
 @dataclass(frozen=True)
@@ -28,6 +28,23 @@ class JSBSimOptions:
         if self.method not in METHODS:
             raise InputError(f"unknown linearisation {self.method!r}; valid: "
                              f"{', '.join(METHODS)}", field="linearisation")
+
+
+def condition_angles(text: str, *, field: str = "--condition") -> tuple[float, float]:
+    """(gamma, bank) [rad] of a trim condition's words (:func:`flightdyn.eom.trim.
+    parse_condition`: level, climb:GAMMA, descent:GAMMA, turn:BANK) that JSBSim trims:
+    straight flight at a flight-path angle or a level coordinated turn at a bank angle.
+    InputError (``field``) for the others, naming what is valid."""
+    from ..eom.trim import CoordinatedTurn, StraightFlight, parse_condition
+    cond = parse_condition(text)
+    if isinstance(cond, StraightFlight):
+        return cond.gamma, 0.0
+    if isinstance(cond, CoordinatedTurn) and cond.bank is not None and cond.gamma == 0.0:
+        return 0.0, cond.bank
+    raise InputError(f"{text}: a JSBSim aircraft is trimmed by JSBSim in level flight, a climb "
+                     "or descent (climb:GAMMA, descent:GAMMA) or a level turn at a bank angle "
+                     "(turn:BANK); load-factor, turn-rate and pull-up conditions are not JSBSim "
+                     "trims", field=field)
 
 
 def load(target: str, options: JSBSimOptions) -> JSBSimLinearization:

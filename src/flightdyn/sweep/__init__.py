@@ -76,7 +76,11 @@ def plan(target: str | os.PathLike, *, altitude: Any = None, speed: Any = None,
     from ..eom.trim import parse_condition
     from ..units import DIMENSIONLESS, LENGTH, MASS, SPEED
     target = os.fspath(target)
-    kind_of(target)
+    if kind_of(target) == "jsbsim":
+        _check_jsbsim_request(target, altitude=altitude, speed=speed, cg=cg, set=set,
+                              derivatives=derivatives, perturb=perturb,
+                              static_margin=static_margin, cg_reference=cg_reference,
+                              condition=condition)
     axes: list[Axis] = []
     if altitude is not None:
         axes.append(_axis(altitude, "--altitude", "altitude", LENGTH, "altitude [m]",
@@ -125,6 +129,36 @@ def plan(target: str | os.PathLike, *, altitude: Any = None, speed: Any = None,
     return spec
 
 
+def _check_jsbsim_request(target: str, *, altitude, speed, condition, **given) -> None:
+    """A JSBSim aircraft's sweep: the flags that change flightdyn's own model refused
+    (naming each), --altitude and --speed required, the conditions JSBSim trims, the
+    aircraft located (InputError naming the flag or the target)."""
+    from .point import JSBSIM_NOT_APPLICABLE
+    bad = [JSBSIM_NOT_APPLICABLE[k] for k, v in given.items()
+           if v not in (None, False, (), [], {})]
+    if bad:
+        raise InputError(f"{', '.join(bad)} {'does' if len(bad) == 1 else 'do'} not apply to a "
+                         f"JSBSim aircraft ({target}): "
+                         "its XML is the model (no cg shift, geometry edit, perturbed "
+                         "coefficient, derivative source or static margin of flightdyn's); "
+                         "valid axes: --altitude, --speed, --mass, --condition",
+                         field=bad[0])
+    missing = [f for f, v in (("--altitude", altitude), ("--speed", speed)) if v is None]
+    if missing:
+        raise InputError(f"a JSBSim aircraft is trimmed at a flight condition: give "
+                         f"{' and '.join(missing)} (e.g. --altitude '20000:40000:10000ft' "
+                         "--speed '0.6:0.8:0.1 mach')", field=missing[0])
+    from ..jsbsim.paths import locate, require_jsbsim
+    from ..jsbsim.target import condition_angles
+    for c in ((condition,) if isinstance(condition, str) else tuple(condition or ())):
+        condition_angles(c, field="--condition")
+    require_jsbsim()
+    try:
+        locate(target)
+    except InputError as exc:
+        raise InputError(exc.message, field="target") from None
+
+
 def _set_values(text) -> tuple[tuple[float, ...], str]:
     """A ``--set`` axis: its values in SI and the SI unit of their dimension (numbers are
     taken as SI, unit '-')."""
@@ -150,7 +184,10 @@ def _perturbable():
 
 def _check_model(spec: SweepSpec) -> None:
     """Build the first point's model now, so that a bad target, method or --set field is
-    one error before anything runs, not one row a point."""
+    one error before anything runs, not one row a point (a JSBSim aircraft: located in
+    :func:`_check_jsbsim_request`)."""
+    if kind_of(spec.target) == "jsbsim":
+        return
     from .variants import base_model, point_model
     sets = tuple((a.field, a.values[0], a.unit) for a in spec.axes if a.kind == "set")
     base, h_ref, _ = base_model(spec.target, spec.derivatives, sets)

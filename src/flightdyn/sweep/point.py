@@ -8,13 +8,14 @@ computed in one process, a pool or a Dask cluster, in any chunking (tested bitwi
 
 A target kind is a :class:`PointKind` in :data:`KINDS`, chosen by :func:`kind_of` from the
 target's text: ``'nonlinear'`` (the 6-DOF model of a catalogue aircraft, an aircraft file
-or a geometry's estimate: :mod:`flightdyn.eom`) is the one shipped. Another source of
-trimmed linear models (JSBSim aircraft, ``jsbsim:NAME``) plugs in as a kind with the same
-two methods (``columns``, ``evaluate``: trim, linearise, then :func:`_modes_and_levels`
-on its Linearization-like result), entered in :data:`KINDS` in this module (every worker
-imports it, so the kind exists wherever a chunk runs; the kind imports its own module
-lazily); :data:`PENDING` names its prefix, and until the kind is there such a target is
-refused, naming what is valid.
+or a geometry's estimate: :mod:`flightdyn.eom`) and ``'jsbsim'`` (a JSBSim aircraft,
+``jsbsim:NAME``, a JSBSim folder or XML file: JSBSim's own trim, flightdyn's central
+differences through the FDM, :mod:`flightdyn.jsbsim`). Another source of trimmed linear
+models plugs in as a kind with the same two methods (``columns``, ``evaluate``: trim,
+linearise, then :func:`_modes_and_levels` on its Linearization-like result), entered in
+:data:`KINDS` in this module (every worker imports it, so the kind exists wherever a chunk
+runs; the kind imports its own module lazily); :data:`PENDING` names a prefix whose kind
+is not there yet, and such a target is refused, naming what is valid.
 
 A point that does not trim is a row with ``trimmed`` False and the trim's reason in
 ``status``; a point that fails for another reason (outside the atmosphere, a model that
@@ -33,7 +34,7 @@ from ..errors import FlightdynError, InputError
 from .grid import Axis, grid_shape, point_values
 
 __all__ = ["SweepSpec", "PointKind", "KINDS", "kind_of", "evaluate_chunk", "columns",
-           "MODE_COLUMNS"]
+           "MODE_COLUMNS", "JSBSIM_NOT_APPLICABLE"]
 
 
 @dataclass(frozen=True)
@@ -186,15 +187,115 @@ def _first(analyses, mode: str):
     return None
 
 
+#: The request's options that change flightdyn's own model of an aircraft and so do not
+#: apply to a JSBSim aircraft (JSBSim's XML is the model): SweepSpec field -> flag.
+JSBSIM_NOT_APPLICABLE = {"cg": "--cg", "cg_reference": "--cg-ref", "set": "--set",
+                         "perturb": "--perturb", "derivatives": "--derivatives",
+                         "static_margin": "--static-margin"}
+
+_JSBSIM_COLUMNS = ("weight [N]", "fuel [N]", "coupling [-]")
+
+
+class JSBSimPoints:
+    """Points of a JSBSim aircraft: JSBSim's trim at the point's altitude, speed (TAS or
+    Mach), weight (the mass axis times g0, reached by the fuel within the tanks' capacity)
+    and condition (level, climb/descent:GAMMA, turn:BANK), then flightdyn's central
+    differences through the FDM (:func:`flightdyn.jsbsim.linearize.linearize`, as ``modes
+    jsbsim:NAME``), modes and levels.
+
+    One FDM a point, opened in the process that computes it (an ``FGFDMExec`` is not
+    picklable, so nothing of JSBSim's travels between processes). Re-using one FDM across
+    a chunk's points was measured and is not reproducible: JSBSim's trim starts from the
+    state the previous point left (controls, FCS filters), and the linearisations of the
+    B747 and c172x then differed from a fresh FDM's by 1e-15 (trim angles) to 1e-6 (A
+    entries) -- a table would depend on the chunking; ``reset_to_initial_conditions`` with
+    every property restored did not make them equal either, and costs more (0.4 s) than
+    loading the aircraft again (about 7 ms, as much as the trim and linearisation).
+    """
+
+    #: Points below which a local sweep runs in this process: a JSBSim point costs about
+    #: 15 ms, so a pool's start (about 1.5 s on 2 cores: benchmarks/bench_sweep.py) pays
+    #: from about this many points.
+    pool_min_points = 100
+
+    def columns(self, spec: SweepSpec) -> list[str]:
+        from ..handling.report import CRITERIA
+        cols = list(_TRIM_COLUMNS) + list(_JSBSIM_COLUMNS) + [c for _, _, c in MODE_COLUMNS]
+        if spec.aircraft_class:
+            cols += ["level [-]"] + [f"level_{n} [-]" for n in CRITERIA]
+        return cols
+
+    def evaluate(self, spec: SweepSpec, values: dict) -> dict:
+        from ..jsbsim.session import JSBSimCondition, open_session, quiet
+        from ..jsbsim.target import condition_angles
+        from ..units import G0
+        gamma, bank = condition_angles(values.get("condition", "level"))
+        mass = values.get("mass")
+        cond = JSBSimCondition(altitude=values["altitude"], airspeed=values.get("speed"),
+                               mach=values.get("mach"), gamma=gamma, bank=bank,
+                               weight=None if mass is None else mass * G0)
+        s = open_session(spec.target)
+        try:
+            return self._trim_and_rate(spec, s, cond)
+        finally:  # JSBSim's destructor may write (an aircraft's output files): quietly, now
+            with quiet():
+                s.fdm = None
+
+    def _trim_and_rate(self, spec: SweepSpec, s, cond) -> dict:
+        from ..jsbsim.linearize import linearize
+        bank = cond.bank
+        s.set_condition(cond)
+        t = s.trim(strict=False)
+        r = t.residual
+        turn = "turn trim" if bank else "full trim"
+        out = {"trimmed": bool(t.converged),
+               "status": f"trimmed by JSBSim ({turn})" if t.converged
+               else f"JSBSim's {turn} did not converge: {t.message or 'no reason given'}",
+               "airspeed [m/s]": t.airspeed, "alpha [rad]": t.alpha, "theta [rad]": t.theta,
+               "phi [rad]": t.phi, "eta [rad]": t.elevator_position,
+               "xi [rad]": _surface(s, "fcs/left-aileron-pos-rad"),
+               "zeta [rad]": _surface(s, "fcs/rudder-pos-rad"),
+               "throttle [-]": float(np.mean(t.throttle)) if t.throttle else math.nan,
+               "load_factor [-]": _load_factor(s, t),
+               "residual_force [m/s^2]": max(abs(r[k]) for k in ("udot", "vdot", "wdot")),
+               "residual_moment [rad/s^2]": max(abs(r[k]) for k in ("pdot", "qdot", "rdot")),
+               "weight [N]": t.weight, "fuel [N]": t.fuel}
+        if not t.converged:
+            return out
+        lin = linearize(s)
+        out["coupling [-]"] = float(lin.coupling["largest"])
+        out.update(_modes_and_levels(spec, lin))
+        return out
+
+
+def _load_factor(session, t) -> float:
+    """n = -(F . z_s) / W as :func:`flightdyn.eom.trim.normal_load_factor` (Cook, 2nd ed.,
+    chapter 8), from JSBSim's total non-gravitational body forces ``forces/fb[xz]-total-lbs``
+    (aerodynamics, propulsion, ground) and the weight at the trim's local gravity
+    (``inertia/mass-slugs`` times ``accelerations/gravity-ft_sec2``: JSBSim's
+    ``inertia/weight-lbs`` is at standard gravity, 0.4 % more at 40,000 ft)."""
+    fx, fz = session.get("forces/fbx-total-lbs"), session.get("forces/fbz-total-lbs")
+    w = session.get("inertia/mass-slugs") * session.get("accelerations/gravity-ft_sec2")
+    return (fx * math.sin(t.alpha) - fz * math.cos(t.alpha)) / w
+
+
+def _surface(session, prop: str) -> float:
+    return session.get(prop) if session.has(prop) else math.nan
+
+
 #: The shipped target kinds.
-KINDS: dict[str, PointKind] = {"nonlinear": NonlinearPoints()}
+KINDS: dict[str, PointKind] = {"nonlinear": NonlinearPoints(), "jsbsim": JSBSimPoints()}
 
 #: Target prefixes of kinds another module provides; refused until registered in KINDS.
 PENDING = {"jsbsim:": ("jsbsim", "JSBSim aircraft (issue 18) are not yet a sweep target")}
 
 
 def kind_of(target: str) -> str:
-    """The kind of points of ``target`` (a key of :data:`KINDS`)."""
+    """The kind of points of ``target`` (a key of :data:`KINDS`): 'jsbsim' for a JSBSim
+    aircraft (``jsbsim:NAME``, a JSBSim folder or XML file), else 'nonlinear'."""
+    from ..jsbsim.paths import is_jsbsim_target
+    if "jsbsim" in KINDS and is_jsbsim_target(str(target)):
+        return "jsbsim"
     for prefix, (kind, why) in PENDING.items():
         if str(target).lower().startswith(prefix):
             if kind in KINDS:

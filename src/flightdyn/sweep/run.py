@@ -167,6 +167,14 @@ def _run_dask(spec, chunks, on_rows, scheduler: str, jobs: int) -> None:
             cluster.close()
 
 
+def _pool_min_points(spec: SweepSpec) -> int:
+    """:data:`POOL_MIN_POINTS`, or the target kind's own (a kind whose point costs more
+    pays a pool's start from fewer points: ``pool_min_points``), the smaller of the two."""
+    from .point import KINDS, kind_of
+    own = getattr(KINDS[kind_of(spec.target)], "pool_min_points", POOL_MIN_POINTS)
+    return min(POOL_MIN_POINTS, own)
+
+
 def run_points(spec: SweepSpec, points: list[int], *, jobs: int | None = None,
                scheduler: str | None = None, chunk_size: int | None = None,
                on_rows: Callable[[list[dict]], None]) -> None:
@@ -186,7 +194,7 @@ def run_points(spec: SweepSpec, points: list[int], *, jobs: int | None = None,
         return
     if scheduler:
         _run_dask(spec, chunks, on_rows, scheduler, jobs)
-    elif jobs == 1 or len(chunks) == 1 or len(points) < POOL_MIN_POINTS:
+    elif jobs == 1 or len(chunks) == 1 or len(points) < _pool_min_points(spec):
         _run_here(spec, chunks, on_rows)
     else:
         _run_pool(spec, chunks, on_rows, min(jobs, len(chunks)))
