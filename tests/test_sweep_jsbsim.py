@@ -143,3 +143,21 @@ def test_cli_json_rows_are_the_library_rows(b747_grid):
     rows = json.loads(r.stdout)["rows"]
     assert [row["short_period_frequency [rad/s]"] for row in rows] == list(
         df["short_period_frequency [rad/s]"])
+
+
+def test_a_point_is_what_modes_of_the_jsbsim_target_gives(b747_grid):
+    """The row and `modes jsbsim:B747 --altitude '40000 ft' --speed '0.8 mach'` (the
+    target's own trim and linearisation, another code path) give the same modes."""
+    from flightdyn.jsbsim.session import JSBSimCondition
+    from flightdyn.jsbsim.target import JSBSimOptions
+    from flightdyn.linear.modes import eigen_analysis
+    from flightdyn.targets import load_target
+    _, df = b747_grid
+    tgt = load_target("jsbsim:B747", jsbsim=JSBSimOptions(JSBSimCondition(40000 * FT,
+                                                                          mach=0.8)))
+    sp = eigen_analysis(tgt.models["longitudinal"]).modes_named("short_period")[0]
+    dr = eigen_analysis(tgt.models["lateral"]).modes_named("dutch_roll")[0]
+    row = df.iloc[3]
+    assert row["short_period_frequency [rad/s]"] == sp.natural_frequency
+    assert row["short_period_damping [-]"] == sp.damping_ratio
+    assert row["dutch_roll_frequency [rad/s]"] == dr.natural_frequency

@@ -210,12 +210,13 @@ class JSBSimPoints:
     B747 and c172x then differed from a fresh FDM's by 1e-15 (trim angles) to 1e-6 (A
     entries) -- a table would depend on the chunking; ``reset_to_initial_conditions`` with
     every property restored did not make them equal either, and costs more (0.4 s) than
-    loading the aircraft again (about 7 ms, as much as the trim and linearisation).
+    loading the aircraft again (7-11 ms of a 15-28 ms point: docs/performance.md).
     """
 
-    #: Points below which a local sweep runs in this process: a JSBSim point costs about
-    #: 15 ms, so a pool's start (about 1.5 s on 2 cores: benchmarks/bench_sweep.py) pays
-    #: from about this many points.
+    #: Points below which a local sweep runs in this process: a JSBSim point costs 15-28
+    #: ms (benchmarks/bench_sweep_jsbsim.py), so a second worker saves 8-14 ms a point and
+    #: a pool's start (about 1.5 s: docs/performance.md) pays from about a hundred points
+    #: when a second core is free.
     pool_min_points = 100
 
     def columns(self, spec: SweepSpec) -> list[str]:
