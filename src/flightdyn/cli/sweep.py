@@ -41,7 +41,8 @@ def _usage(exc: InputError):
               help="True airspeeds ('200:260:20 m/s', '250,300 kt') or Mach numbers "
                    "('0.3:0.9:0.05 mach').")
 @click.option("--mass", metavar="RANGE", default=None,
-              help="Masses, e.g. '250000:350000:50000kg' (inertia scaled with the mass).")
+              help="Masses, e.g. '250000:350000:50000kg' (inertia scaled with the mass; a "
+                   "JSBSim aircraft's reached by its fuel).")
 @click.option("--cg", metavar="RANGE", default=None,
               help="cg positions as fractions of the MAC, e.g. '0.15:0.35:0.05'.")
 @click.option("--cg-ref", type=float, default=None, metavar="H",
@@ -86,7 +87,8 @@ def _usage(exc: InputError):
 def sweep_cmd(target, altitude, speed, mass, cg, cg_ref, conditions, sets, deriv_method,
               perturb, samples, seed, aircraft_class, category, specification, static_margin,
               output, as_json, plot, jobs, scheduler, chunk_size, resume) -> None:
-    """Trim, linearise and rate TARGET over a grid of flight conditions (docs/sweep.md)."""
+    """Trim, linearise and rate TARGET over a grid of flight conditions (docs/sweep.md);
+    a JSBSim aircraft (jsbsim:NAME) is trimmed by JSBSim at each point."""
     from .. import sweep as sw
     note_input(target)
     if resume and not output:

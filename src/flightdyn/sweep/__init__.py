@@ -72,6 +72,12 @@ def plan(target: str | os.PathLike, *, altitude: Any = None, speed: Any = None,
     standard deviations of the coefficients), ``samples`` (an axis of that many samples)
     and ``seed``. Ratings: ``aircraft_class`` and ``category`` (both or neither);
     ``static_margin`` adds K_n.
+
+    A JSBSim aircraft (``jsbsim:NAME``, a JSBSim folder or XML file) is trimmed by JSBSim
+    at each point: ``altitude`` and ``speed`` are required, ``mass`` is reached by the
+    fuel, ``condition`` is level, climb/descent:GAMMA or turn:BANK; ``cg``, ``set``,
+    ``perturb``, ``derivatives``, ``static_margin`` and ``cg_reference`` do not apply
+    (InputError naming the flag; docs/sweep.md, "JSBSim aircraft").
     """
     from ..eom.trim import parse_condition
     from ..units import DIMENSIONLESS, LENGTH, MASS, SPEED

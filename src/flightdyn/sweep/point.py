@@ -287,8 +287,9 @@ def _surface(session, prop: str) -> float:
 #: The shipped target kinds.
 KINDS: dict[str, PointKind] = {"nonlinear": NonlinearPoints(), "jsbsim": JSBSimPoints()}
 
-#: Target prefixes of kinds another module provides; refused until registered in KINDS.
-PENDING = {"jsbsim:": ("jsbsim", "JSBSim aircraft (issue 18) are not yet a sweep target")}
+#: Target prefixes of kinds another module provides, refused until registered in KINDS:
+#: prefix -> (kind, why), e.g. ``{"xplane:": ("xplane", "... are not yet a sweep target")}``.
+PENDING: dict[str, tuple[str, str]] = {}
 
 
 def kind_of(target: str) -> str:
