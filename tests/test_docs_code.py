@@ -128,11 +128,23 @@ def test_the_validation_page_is_generated_with_every_reference_case(site):
         assert heading in html
 
 
-def test_the_theory_page_has_numbered_equations(site):
+# The Theory pages whose equations are in MathJax, with course equation numbers each shows
+# (the numbers the page cites, from the AERO0003 course summary).
+NUMBERED = {
+    "theory.md": ("2.51", "3.28"),
+    "nonlinear.md": ("1.9, 1.63-1.65", "1.66-1.68", "2.18-2.21"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(NUMBERED))
+def test_the_theory_pages_have_numbered_equations(name, site):
     out, _ = site
-    html = (out / "theory" / "index.html").read_text(encoding="utf-8")
+    html = _html(out, DOCS / name)
     assert 'class="arithmatex"' in html
-    assert r"\tag{2.51}" in html and r"\tag{3.28}" in html
+    for number in NUMBERED[name]:
+        assert rf"\tag{{{number}}}" in html, number
+    tags = re.findall(r"\\tag\{([^}]*)\}", html)
+    assert len(tags) == len(set(tags)), f"{name}: an equation number is tagged twice"
 
 
 # --- the collector on small pages ----------------------------------------------------------
