@@ -133,6 +133,7 @@ def test_the_validation_page_is_generated_with_every_reference_case(site):
 NUMBERED = {
     "theory.md": ("2.51", "3.28"),
     "nonlinear.md": ("1.9, 1.63-1.65", "1.66-1.68", "2.18-2.21"),
+    "static-stability.md": ("5.11", "5.18", "5.56", "5.64", "5.68", "5.71"),
 }
 
 
