@@ -135,6 +135,7 @@ NUMBERED = {
     "nonlinear.md": ("1.9, 1.63-1.65", "1.66-1.68", "2.18-2.21"),
     "static-stability.md": ("5.11", "5.18", "5.56", "5.64", "5.68", "5.71"),
     "first-principles.md": ("5.9-5.10", "5.11", "5.18-5.20", "5.26"),
+    "handling-qualities.md": (),   # no course equation numbers on the page
 }
 
 
