@@ -136,6 +136,7 @@ NUMBERED = {
     "static-stability.md": ("5.11", "5.18", "5.56", "5.64", "5.68", "5.71"),
     "first-principles.md": ("5.9-5.10", "5.11", "5.18-5.20", "5.26"),
     "handling-qualities.md": (),   # no course equation numbers on the page
+    "control.md": (),
 }
 
 
