@@ -137,6 +137,7 @@ NUMBERED = {
     "first-principles.md": ("5.9-5.10", "5.11", "5.18-5.20", "5.26"),
     "handling-qualities.md": (),   # no course equation numbers on the page
     "control.md": (),
+    "rotorcraft.md": ("8.28", "8.31", "8.34", "8.38", "8.40", "8.44", "8.45"),
 }
 
 
