@@ -138,6 +138,7 @@ NUMBERED = {
     "handling-qualities.md": (),   # no course equation numbers on the page
     "control.md": (),
     "rotorcraft.md": ("8.28", "8.31", "8.34", "8.38", "8.40", "8.44", "8.45"),
+    "simulation.md": (),
 }
 
 
