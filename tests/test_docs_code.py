@@ -139,6 +139,7 @@ NUMBERED = {
     "control.md": (),
     "rotorcraft.md": ("8.28", "8.31", "8.34", "8.38", "8.40", "8.44", "8.45"),
     "simulation.md": (),
+    "geometry.md": ("1.3", "1.6, 6.1", "6.2"),
 }
 
 
