@@ -128,11 +128,30 @@ def test_the_validation_page_is_generated_with_every_reference_case(site):
         assert heading in html
 
 
-def test_the_theory_page_has_numbered_equations(site):
+# The Theory pages whose equations are in MathJax, with course equation numbers each shows
+# (the numbers the page cites, from the AERO0003 course summary).
+NUMBERED = {
+    "theory.md": ("2.51", "3.28"),
+    "nonlinear.md": ("1.9, 1.63-1.65", "1.66-1.68", "2.18-2.21"),
+    "static-stability.md": ("5.11", "5.18", "5.56", "5.64", "5.68", "5.71"),
+    "first-principles.md": ("5.9-5.10", "5.11", "5.18-5.20", "5.26"),
+    "handling-qualities.md": (),   # no course equation numbers on the page
+    "control.md": (),
+    "rotorcraft.md": ("8.28", "8.31", "8.34", "8.38", "8.40", "8.44", "8.45"),
+    "simulation.md": (),
+    "geometry.md": ("1.3", "1.6, 6.1", "6.2"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(NUMBERED))
+def test_the_theory_pages_have_numbered_equations(name, site):
     out, _ = site
-    html = (out / "theory" / "index.html").read_text(encoding="utf-8")
+    html = _html(out, DOCS / name)
     assert 'class="arithmatex"' in html
-    assert r"\tag{2.51}" in html and r"\tag{3.28}" in html
+    for number in NUMBERED[name]:
+        assert rf"\tag{{{number}}}" in html, number
+    tags = re.findall(r"\\tag\{([^}]*)\}", html)
+    assert len(tags) == len(set(tags)), f"{name}: an equation number is tagged twice"
 
 
 # --- the collector on small pages ----------------------------------------------------------
