@@ -113,6 +113,10 @@ def test_the_api_reference_documents_the_entry_points(site):
     for name in ("load", "modes", "response", "trim", "linearize", "simulate"):
         assert f'id="flightdyn.api.{name}"' in html, name
     assert 'id="flightdyn.linear.mode_types.ModalAnalysis"' in html
+    # the entry points of the sweeps, the report and JSBSim aircraft (issues 17-19)
+    for ident in ("flightdyn.sweep.sweep", "flightdyn.report.build_report",
+                  "flightdyn.jsbsim.target.load", "flightdyn.jsbsim.compare.compare"):
+        assert f'id="{ident}"' in html, ident
 
 
 def test_the_validation_page_is_generated_with_every_reference_case(site):
