@@ -38,9 +38,6 @@ _ALPHA0_P = ("Digital's printed alpha = 0 row of C_Y_p and C_n_p is its value at
              "previous angle, -2 deg (flightdyn's DATCOM 7.1.2.1, 7.1.2.3 and 7.4.2.1, 7.4.2.3 "
              "at -2 deg give it within 2 %; at alpha = 0 both the fin term and the wing's K "
              "C_L,w term are 0); not traced in its source")
-_EXPR = ("$EXPR01 experimental wing-body lift CLWB(alpha): Digital DATCOM substitutes it "
-         "for its estimated wing-body lift in the lateral terms (DATCOM's experimental-data "
-         "option); flightdyn uses the slopes CLAWB, CMAWB only")
 _TRANSONIC = ("a transonic point for Digital DATCOM (printed in its transonic format, DATCOM "
               "4.1.3.2 / 4.1.4.2 transonic methods, and its tail rate terms with them); "
               "flightdyn's methods, the vortex-sheet downwash of DATCOM 4.4.1 included, are "
@@ -51,12 +48,7 @@ _CNP_WING = ("wing C_n_p (DATCOM 7.1.2.3) at C_L 0.125: 9 % above Digital's; the
 KNOWN: tuple[tuple, ...] = (
     (r"ex2", {1}, {0.6}, {"CL_alpha", "Cm_alpha"}, {2.0, 4.0}, _NONLINEAR_LIFT),
     (r"ex3_damp|ex8_damp", {1}, {0.6}, {"Cm_alpha"}, {4.0}, _CMA_ALPHA),
-    (r"ex3_damp|ex8_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, {0.0}, _ALPHA0_P),
-    (r"ex7_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, None, _EXPR + " (C_L of $EXPR01 CLWB: "
-     "flightdyn runs at the printed C_L, so at a larger alpha; Digital's C_Y_p and C_n_p "
-     "are ex8's, its estimate at the schedule's alpha)"),
-    (r"ex7_damp", {1}, {0.6}, {"Cl_r"}, None, _EXPR + " (C_L of $EXPR01 CLWB)"),
-    (r"ex7_damp", {1}, {0.6}, {"Cl_beta"}, {0.0, 2.0}, _EXPR + " (C_L of $EXPR01 CLWB)"),
+    (r"ex3_damp|ex7_damp|ex8_damp", {1}, {0.6}, {"CY_p", "Cn_p"}, {0.0}, _ALPHA0_P),
     (r"ex3_damp", {1}, {0.8}, {"Cm_alpha", "CL_q", "Cm_q", "CL_alphadot", "Cm_alphadot",
                                "CY_p", "Cn_p", "Cn_r", "Cl_r"}, None, _TRANSONIC),
     (r"ex5", {1}, {0.6}, {"Cn_p"}, {2.0}, _CNP_WING),

@@ -3,6 +3,7 @@
 body._body_crossflow_cma, against Digital DATCOM's printed parts of sample problem 3."""
 
 import math
+import re
 from pathlib import Path
 
 import pytest
@@ -123,9 +124,25 @@ def test_low_aspect_ratio_and_two_panel_wings_stay_linear():
 
 
 def test_experimental_wing_body_lift_sets_the_moments_alpha():
-    # ex7's $EXPR01 CLWB is 0.204 at alpha 0 and 0.330 at 2 deg: at the trim C_L 0.267
-    # (halfway) the moment's change with alpha is taken at 1 deg, not at C_L/C_L_alpha
+    # ex7's $EXPR01 CLWB is 0.204 at alpha 0 and 0.330 at 2 deg, and Digital DATCOM prints
+    # C_L 0.204 and 0.339 there (CLWB plus the tail's lift): at the C_L halfway between the
+    # printed ones, 0.2715, the moment's change with alpha is taken at Digital's 1 deg, not
+    # at C_L/C_L_alpha (0.05 deg: the tail's lift, 0.009 at 2 deg, estimated within 10 %)
     p = DIGITAL / "ex7_damp.inp"
-    res, _ = estimate_deck_file(p, case=1, mach_index=0, CL=0.267)
+    res, _ = estimate_deck_file(p, case=1, mach_index=0, CL=0.2715)
     src = res.derivatives["Cm_alpha"].source
-    assert "the moment's alpha 1 deg" in src and "CLWB" in src
+    m = re.search(r"the moment's alpha ([-0-9.e]+) deg", src)
+    assert m and "CLWB" in src
+    assert float(m.group(1)) == pytest.approx(1.0, abs=0.05)
+
+
+@pytest.mark.parametrize("alpha, printed_CL", [(2.0, 0.339), (4.0, 0.469)])
+def test_experimental_wing_body_lift_sets_the_lateral_alpha(alpha, printed_CL):
+    # at Digital DATCOM's printed C_L of ex7 (its CLWB plus the tail's lift) the lateral
+    # derivatives are taken at the schedule angle Digital printed them at
+    p = DIGITAL / "ex7_damp.inp"
+    res, _ = estimate_deck_file(p, case=1, mach_index=0, CL=printed_CL)
+    note = next(w for w in res.warnings if w.startswith("lateral derivatives at alpha"))
+    m = re.match(r"lateral derivatives at alpha = ([-0-9.e]+) deg", note)
+    assert "CLWB" in note
+    assert float(m.group(1)) == pytest.approx(alpha, abs=0.05)

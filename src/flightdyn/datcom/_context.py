@@ -19,6 +19,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from ..properties import FlightCondition, MassProperties
 from ..errors import InputError
 from ..estimation import lift as lift_methods
@@ -140,7 +142,7 @@ class DatcomContext:
     #: $HTPLNF SSPN - SSPNE; None: the fuselage's equivalent radius there)
     tail_body_radius: float | None = None
     #: a deck's experimental wing-body data ($EXPRnn), which replace the estimate: key
-    #: (``CLa_wb``, ``Cma_wb``) -> (alphas [rad], values [1/rad], card name)
+    #: (``CLa_wb``, ``Cma_wb``; ``CL_wb``, the lift) -> (alphas [rad], values [1/rad], card)
     experimental: dict | None = None
     wing_cm0: float = 0.0           #: the wing's zero-lift C_m on S, c (a deck's CMO, 4.1.4.1)
     deck_chord: float | None = None  #: a deck's CBARR in its own length unit (SUBLAT's x)
@@ -238,3 +240,26 @@ def _reynolds_per_length(condition, V0: float, given: float | None) -> tuple[flo
         rn = V0 / float(isa(condition.altitude).kinematic_viscosity)
         return rn, f"Re/l = V/nu = {rn:.4g} 1/m (ISA)"
     return float(given), f"Re/l = {float(given):.4g} 1/m (given)"
+
+
+def experimental_lift_alpha(ctx: DatcomContext, CL: float, tail_slope: float = 0.0
+                            ) -> tuple[float, str] | None:
+    """The angle of attack [rad] at which a deck's experimental wing-body lift C_L,WB(alpha)
+    ($EXPRnn CLWB, per ALSCHD angle; DATCOM's experimental-data option, manual namelist
+    $EXPRnn) plus the tail's linear lift ``tail_slope`` (alpha + i_w - alpha_0) is ``CL``,
+    on the rising part of the table, interpolated linearly between its angles: Digital
+    DATCOM's schedule angle of a printed C_L that carries the measured lift. Returns (alpha,
+    the card's name), or None without CLWB or where the sum does not rise over two angles
+    or more."""
+    exp = (ctx.experimental or {}).get("CL_wb")
+    if exp is None or len(exp[1]) < 2:
+        return None
+    alphas, values, card = exp
+    n = min(len(alphas), len(values))
+    top = int(np.argmax(values[:n])) + 1
+    a = np.asarray(alphas[:top], dtype=float)
+    total = (np.asarray(values[:top], dtype=float)
+             + tail_slope * (a + ctx.w.incidence - ctx.aero.alpha_zero_lift))
+    if top < 2 or np.any(np.diff(total) <= 0.0):
+        return None
+    return float(np.interp(CL, total, a)), card

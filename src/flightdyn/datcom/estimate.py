@@ -50,6 +50,7 @@ the parts share one :class:`~flightdyn.datcom._context.DatcomContext`:
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 from ..aircraft import Aircraft, FlightCondition, MassProperties, ReferenceGeometry
@@ -57,7 +58,7 @@ from ..derivatives.sets import CoefficientLateral, DerivativeSet
 from ..estimation import lift
 from ..estimation.longitudinal import AeroInputs
 from ..geometry import AircraftGeometry
-from ._context import DatcomContext
+from ._context import DatcomContext, experimental_lift_alpha
 from .controls import ailerons, elevator, flap, rudder, spoiler
 from .fin import fin_terms
 from .lateral import lateral_derivatives
@@ -107,7 +108,9 @@ def datcom_derivatives(geometry: AircraftGeometry, condition: FlightCondition,
     deck's $HTPLNF SSPN - SSPNE), where the exposed tail of ``datcom_variant = "digital"``
     begins (:mod:`flightdyn.datcom.downwash`). ``experimental``: measured wing-body slopes
     that replace the estimate's, as Digital DATCOM substitutes a deck's $EXPRnn data
-    (``{"CLa_wb" | "Cma_wb": (alphas [rad], values [1/rad], card name)}``).
+    (``{"CLa_wb" | "Cma_wb": (alphas [rad], values [1/rad], card name)}``), and its
+    wing-body lift ``"CL_wb"`` per angle, which sets the lateral derivatives' angle of
+    attack (:func:`_experimental_lift_point`).
     ``wing_cm0`` (the wing's zero-lift C_m on S and c) and
     ``deck_chord`` (a deck's CBARR in the deck's own length unit) enter the wing's C_n_beta
     as Digital DATCOM's SUBLAT takes it (``aero.datcom_variant = "digital"``,
@@ -129,7 +132,7 @@ def datcom_derivatives(geometry: AircraftGeometry, condition: FlightCondition,
     ctx = longitudinal_derivatives(ctx)      # CL_alpha ... Cm_alphadot
     elevator(ctx)                            # CL_de, Cm_de
     ctx = replace(ctx, fin=fin_terms(ctx))
-    lateral_derivatives(ctx)                 # CY_beta ... CY_r
+    lateral_derivatives(ctx, _experimental_lift_point(ctx))   # CY_beta ... CY_r
     ailerons(ctx)                            # Cl_da, Cn_da
     rudder(ctx)                              # CY_dr, Cn_dr, Cl_dr
     flap(ctx)                                # CL_df, Cm_df
@@ -137,6 +140,37 @@ def datcom_derivatives(geometry: AircraftGeometry, condition: FlightCondition,
     if aero.propeller is not None:
         _add_propeller(ctx)
     return _result(ctx, name, title)
+
+
+# ------------------------------------------------------------------ experimental lift
+def _experimental_lift_point(ctx: DatcomContext) -> DatcomContext | None:
+    """The point as Digital DATCOM runs it when the deck gives its experimental wing-body
+    lift C_L,WB(alpha) ($EXPRnn CLWB) and ``datcom_variant = "digital"``: the schedule angle
+    alpha at which C_L,WB(alpha) plus the tail's lift (its linear share of the estimate,
+    C_L_alpha,tail (alpha + i_w - alpha_0)) is the trim C_L, with the trim state at that
+    angle and the estimated lift there, C_L_alpha (alpha + i_w - alpha_0), and the fin's
+    arms rotated to it (:func:`~flightdyn.datcom.fin.fin_terms`), for the lateral
+    derivatives (:func:`~flightdyn.datcom.lateral.lateral_derivatives`). Digital's printed
+    C_L carries C_L,WB (DATCOM's experimental-data option, manual namelist $EXPRnn) while
+    its lateral derivatives are at the schedule angle. None where it does not apply (no
+    CLWB, a given alpha, another variant, C_L,WB plus the tail not rising over two angles
+    or more; :func:`~flightdyn.datcom._context.experimental_lift_alpha`)."""
+    if ctx.alpha_given or ctx.aero.datcom_variant != "digital":
+        return None
+    found = experimental_lift_alpha(ctx, ctx.trim.CL, ctx.lift.tail_lift)
+    if found is None:
+        return None
+    alpha, card = found
+    x0 = ctx.w.incidence - ctx.aero.alpha_zero_lift
+    CL_est = ctx.lift.CLa * (alpha + x0)
+    ctx_x = replace(ctx, trim=replace(ctx.trim, alpha_e=alpha, CL=CL_est))
+    ctx_x = replace(ctx_x, fin=fin_terms(ctx_x))
+    ctx.general.append(
+        f"lateral derivatives at alpha = {math.degrees(alpha):.3g} deg, where the "
+        f"experimental wing-body lift {card} plus the tail's is the trim C_L "
+        f"{ctx.trim.CL:.4g} (Digital DATCOM's schedule angle); there C_l_beta takes that "
+        f"C_L, the other lateral derivatives the estimated lift {CL_est:.4g}")
+    return ctx_x
 
 
 # ------------------------------------------------------------------ propeller

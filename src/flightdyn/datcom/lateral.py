@@ -18,7 +18,7 @@ The fin's part of each uses :class:`~flightdyn.datcom._context.FinTerms`
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ..estimation import lift
 from ._context import DEG, DatcomContext, _reynolds_per_length
@@ -57,10 +57,21 @@ class RateFactor:
     twist_term: float = 0.0        #: the twist drag's term per unit C_L,own (with the suction)
 
 
-def lateral_derivatives(ctx: DatcomContext) -> None:
-    """Run the lateral stages (module docstring) in order."""
-    side_force(ctx)
-    dihedral_effect(ctx)
+def lateral_derivatives(ctx: DatcomContext, at: DatcomContext | None = None) -> None:
+    """Run the lateral stages (module docstring) in order. ``at``, when given, is the
+    context at the point's angle of attack with a deck's experimental wing-body lift
+    (:func:`flightdyn.datcom.estimate._experimental_lift_point`, Digital DATCOM's schedule
+    angle): every stage runs there, C_l_beta with the trim C_L (which carries the measured
+    lift, as Digital's), the others with the estimated lift at that angle (Digital's
+    C_Y_p, C_n_p and C_l_r of sample problem 7 are those of problem 8, the same aircraft
+    without $EXPR01)."""
+    if at is not None:
+        side_force(at)
+        dihedral_effect(replace(at, trim=replace(at.trim, CL=ctx.trim.CL)))
+        ctx = at
+    else:
+        side_force(ctx)
+        dihedral_effect(ctx)
     directional_stability(ctx)
     rd = roll_damping(ctx)
     kf = wing_rate_factor(ctx)

@@ -25,7 +25,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..estimation import lift
-from ._context import AeroCentre, DatcomContext, Trim, WingTailLift
+from ._context import AeroCentre, DatcomContext, Trim, WingTailLift, experimental_lift_alpha
 from .body import (_body_alone, _body_crossflow_cma, _wing_body_datcom, body_pitch_rate,
                    body_pitching_moment)
 from .downwash import exposed_tail, tail_vortex_downwash
@@ -379,21 +379,17 @@ def _digital_wing_body_moment(ctx: DatcomContext, parts: dict, tail_cm: float,
 def _moment_alpha(ctx: DatcomContext) -> tuple[float, str]:
     """The angle of attack [rad] of the wing-body moment's change with alpha: the trim
     alpha, or, when the deck gives its experimental wing-body lift C_L,WB(alpha) ($EXPRnn
-    CLWB), the angle at which that lift equals the trim C_L (on its rising part), since
-    Digital DATCOM's moment is at its schedule's angle while that C_L carries the measured
-    lift. Returns (alpha, a phrase: empty for the trim alpha)."""
-    exp = (ctx.experimental or {}).get("CL_wb")
-    if exp is None or len(exp[1]) < 2:
+    CLWB), the angle at which that lift plus the tail's is the trim C_L (on its rising
+    part, :func:`~flightdyn.datcom._context.experimental_lift_alpha`), since Digital
+    DATCOM's moment is at its schedule's angle while that C_L carries the measured lift.
+    Returns (alpha, a phrase: empty for the trim alpha)."""
+    found = experimental_lift_alpha(ctx, ctx.trim.CL, ctx.lift.tail_lift)
+    if found is None:
         return ctx.trim.alpha_e, ""
-    alphas, values, card = exp
-    n = min(len(alphas), len(values))
-    top = int(np.argmax(values[:n])) + 1
-    a, v = np.asarray(alphas[:top]), np.asarray(values[:top])
-    if top < 2 or np.any(np.diff(v) <= 0.0):
-        return ctx.trim.alpha_e, ""
-    alpha = float(np.interp(ctx.trim.CL, v, a))
+    alpha, card = found
     return alpha, (f"; the moment's alpha {math.degrees(alpha):.3g} deg, where the "
-                   f"experimental wing-body lift {card} is the trim C_L {ctx.trim.CL:.4g}")
+                   f"experimental wing-body lift {card} plus the tail's is the trim C_L "
+                   f"{ctx.trim.CL:.4g}")
 
 
 # ------------------------------------------------------------------ speed derivatives
