@@ -146,3 +146,24 @@ def test_experimental_wing_body_lift_sets_the_lateral_alpha(alpha, printed_CL):
     m = re.match(r"lateral derivatives at alpha = ([-0-9.e]+) deg", note)
     assert "CLWB" in note
     assert float(m.group(1)) == pytest.approx(alpha, abs=0.05)
+
+
+def test_by_alpha_with_experimental_lift_is_at_digitals_lift():
+    # ex7 gives no WT: the by-alpha estimate at each ALSCHD angle is at CLWB plus the
+    # tail's lift, Digital DATCOM's printed C_L (samples.json), and its lateral derivatives
+    # agree with the printed ones as the point-by-point runs at that C_L do (10 %)
+    import json
+    recs = json.loads((DIGITAL / "samples.json").read_text(encoding="utf-8"))["records"]
+    dig = {r["alpha_deg"]: r for r in recs if r["deck"] == "ex7_damp.inp" and r["mach"] == 0.6}
+    res, _ = estimate_deck_file(DIGITAL / "ex7_damp.inp", case=1, mach_index=0)
+    checked = 0
+    for p in res.by_alpha:
+        r = dig.get(round(math.degrees(p.alpha), 6))
+        if r is None or r["alpha_deg"] not in (2.0, 4.0):
+            continue
+        assert p.CL == pytest.approx(r["CL"], rel=0.01)
+        for name in ("CY_p", "Cn_p", "Cl_r", "Cl_beta"):
+            assert math.radians(p.derivatives[name]) == pytest.approx(
+                float(r["derivatives_per_deg"][name]), rel=0.10)
+        checked += 1
+    assert checked == 2

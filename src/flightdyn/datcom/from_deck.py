@@ -73,7 +73,9 @@ def estimate_deck(inp: DatcomInput, *, mach_index: int = 0, altitude_index: int 
     ``CD0`` is estimated when not given (module docstring). The derivatives are at the trim
     C_L of WT, or at ``CL`` when given; with neither, they are estimated at every angle of
     ALSCHD (the result's ``by_alpha``, one :class:`~flightdyn.datcom.results.AlphaPoint`
-    each: the lift linear, C_L = C_L_alpha (alpha + i_w - alpha_0), the moment C_m = C_m0 +
+    each: the lift linear, C_L = C_L_alpha (alpha + i_w - alpha_0), or with a deck's
+    experimental wing-body lift ($EXPRnn CLWB) CLWB plus the tail's lift, as Digital DATCOM
+    prints it (:func:`_schedule_lift`), the moment C_m = C_m0 +
     C_m_alpha C_L/C_L_alpha with the wing's C_m0 of DATCOM 4.1.4.1 from the section's CMO)
     and the result itself is the point nearest alpha = 0.
     ``aero_kw`` go to :class:`AeroInputs` (e.g. ``elevator_chord_ratio``, ``oswald``).
@@ -293,21 +295,39 @@ def _estimate_by_alpha(inp: DatcomInput, mach_index: int, altitude_index: int | 
     aero = AeroInputs(CD0=1.0, **aero_kw)          # the zero-lift angle the estimate uses
     i_w = inp.geometry.wing.incidence if inp.geometry.wing is not None else 0.0
     cm0, cm0_how = _wing_cm0(inp)
+    clwb = _schedule_lift(inp, mach_index, aero_kw, first)
     points, results = [], []
-    for a in inp.alphas:
+    for j, a in enumerate(inp.alphas):
         CL = CLa * (a + i_w - aero.alpha_zero_lift)
+        if clwb is not None and j < len(clwb[0]):
+            CL = clwb[0][j] + clwb[1] * (a + i_w - aero.alpha_zero_lift)
         res = _estimate_deck(inp, mach_index, altitude_index, CD0, CL, file, aero_kw)
         cm = cm0 + res.value("Cm_alpha") * CL / res.value("CL_alpha")
         points.append(AlphaPoint(a, CL, res.CD, cm,
                                  {k: d.value for k, d in res.derivatives.items()}))
         results.append(res)
     k = min(range(len(points)), key=lambda i: abs(points[i].alpha))
+    lift_how = ("C_L = CLWB + C_L_alpha,tail (alpha + i_w - alpha_0), the experimental "
+                "wing-body lift and the tail's, as Digital DATCOM's" if clwb is not None else
+                "the lift linear, C_L = C_L_alpha (alpha + i_w - alpha_0)")
     note = (f"no WT and no C_L given: the derivatives at each of the {len(points)} ALSCHD "
-            "angles (by_alpha), with the lift linear, C_L = C_L_alpha (alpha + i_w - "
-            f"alpha_0), and C_m = C_m0 + C_m_alpha C_L/C_L_alpha, {cm0_how}; this set is at "
+            f"angles (by_alpha), with {lift_how}, and C_m = C_m0 + C_m_alpha C_L/C_L_alpha, {cm0_how}; this set is at "
             f"alpha = {math.degrees(points[k].alpha):g} deg")
     return replace(results[k], by_alpha=tuple(points),
                    warnings=results[k].warnings + (note,))
+
+
+def _schedule_lift(inp: DatcomInput, mach_index: int, aero_kw: dict, first: DatcomResult
+                   ) -> tuple[tuple[float, ...], float] | None:
+    """A deck's experimental wing-body lift CLWB per ALSCHD angle ($EXPRnn) and the tail's
+    lift slope of the estimate (its share of C_L_alpha): Digital DATCOM's C_L at each angle
+    is CLWB plus the tail's lift (DATCOM's experimental-data option), so the by-alpha
+    estimate is made at that C_L (``datcom_variant = "digital"``; None otherwise)."""
+    exp = (_experimental_data(inp, mach_index) or {}).get("CL_wb")
+    if exp is None or aero_kw.get("datcom_variant", "digital") != "digital":
+        return None
+    tail = first.derivatives["CL_alpha"].components.get("horizontal_tail", 0.0)
+    return exp[1], tail
 
 
 def _wing_cm0(inp: DatcomInput) -> tuple[float, str]:
