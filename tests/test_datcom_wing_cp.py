@@ -3,6 +3,7 @@
 body._body_crossflow_cma, against Digital DATCOM's printed parts of sample problem 3."""
 
 import math
+import re
 from pathlib import Path
 
 import pytest
@@ -123,9 +124,46 @@ def test_low_aspect_ratio_and_two_panel_wings_stay_linear():
 
 
 def test_experimental_wing_body_lift_sets_the_moments_alpha():
-    # ex7's $EXPR01 CLWB is 0.204 at alpha 0 and 0.330 at 2 deg: at the trim C_L 0.267
-    # (halfway) the moment's change with alpha is taken at 1 deg, not at C_L/C_L_alpha
+    # ex7's $EXPR01 CLWB is 0.204 at alpha 0 and 0.330 at 2 deg, and Digital DATCOM prints
+    # C_L 0.204 and 0.339 there (CLWB plus the tail's lift): at the C_L halfway between the
+    # printed ones, 0.2715, the moment's change with alpha is taken at Digital's 1 deg, not
+    # at C_L/C_L_alpha (0.05 deg: the tail's lift, 0.009 at 2 deg, estimated within 10 %)
     p = DIGITAL / "ex7_damp.inp"
-    res, _ = estimate_deck_file(p, case=1, mach_index=0, CL=0.267)
+    res, _ = estimate_deck_file(p, case=1, mach_index=0, CL=0.2715)
     src = res.derivatives["Cm_alpha"].source
-    assert "the moment's alpha 1 deg" in src and "CLWB" in src
+    m = re.search(r"the moment's alpha ([-0-9.e]+) deg", src)
+    assert m and "CLWB" in src
+    assert float(m.group(1)) == pytest.approx(1.0, abs=0.05)
+
+
+@pytest.mark.parametrize("alpha, printed_CL", [(2.0, 0.339), (4.0, 0.469)])
+def test_experimental_wing_body_lift_sets_the_lateral_alpha(alpha, printed_CL):
+    # at Digital DATCOM's printed C_L of ex7 (its CLWB plus the tail's lift) the lateral
+    # derivatives are taken at the schedule angle Digital printed them at
+    p = DIGITAL / "ex7_damp.inp"
+    res, _ = estimate_deck_file(p, case=1, mach_index=0, CL=printed_CL)
+    note = next(w for w in res.warnings if w.startswith("lateral derivatives at alpha"))
+    m = re.match(r"lateral derivatives at alpha = ([-0-9.e]+) deg", note)
+    assert "CLWB" in note
+    assert float(m.group(1)) == pytest.approx(alpha, abs=0.05)
+
+
+def test_by_alpha_with_experimental_lift_is_at_digitals_lift():
+    # ex7 gives no WT: the by-alpha estimate at each ALSCHD angle is at CLWB plus the
+    # tail's lift, Digital DATCOM's printed C_L (samples.json), and its lateral derivatives
+    # agree with the printed ones as the point-by-point runs at that C_L do (10 %)
+    import json
+    recs = json.loads((DIGITAL / "samples.json").read_text(encoding="utf-8"))["records"]
+    dig = {r["alpha_deg"]: r for r in recs if r["deck"] == "ex7_damp.inp" and r["mach"] == 0.6}
+    res, _ = estimate_deck_file(DIGITAL / "ex7_damp.inp", case=1, mach_index=0)
+    checked = 0
+    for p in res.by_alpha:
+        r = dig.get(round(math.degrees(p.alpha), 6))
+        if r is None or r["alpha_deg"] not in (2.0, 4.0):
+            continue
+        assert p.CL == pytest.approx(r["CL"], rel=0.01)
+        for name in ("CY_p", "Cn_p", "Cl_r", "Cl_beta"):
+            assert math.radians(p.derivatives[name]) == pytest.approx(
+                float(r["derivatives_per_deg"][name]), rel=0.10)
+        checked += 1
+    assert checked == 2
