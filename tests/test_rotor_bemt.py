@@ -2,10 +2,8 @@
 Knight & Hefner, Castles & Gray, Caradonna & Tung and Harrington experiments), limits, the
 vectorised solver against a scalar loop, and errors."""
 
-import json
 import math
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,21 +14,21 @@ from flightdyn.rotorcraft.io import load
 from flightdyn.rotorcraft.rotor import (Airfoil, Chord, ConvergenceError, OutsideModelError,
                                         Rotor, Twist)
 
-CASES = {c["id"]: c for c in json.loads(
-    (Path(__file__).parent / "data" / "rotor_cases.json").read_text())["cases"]}
+import rotor_reference as rr
+
+CASES = rr.CASES
 
 
 @pytest.mark.parametrize("cid", [k for k in CASES if k.startswith("BET-01")])
 def test_BET01_uniform_inflow_closed_form(cid):
     c = CASES[cid]
     i, e, tol = c["inputs"], c["expected"], c["tolerance"]["rel"]
-    CT, lam = B.ct_uniform(i["sigma"], i["a"], math.radians(i["theta0_deg"]),
-                           math.radians(i["theta_tw_deg"]))
+    got = rr.values(cid)
+    CT = got["CT"]
     assert CT == pytest.approx(e["CT"], rel=tol)
-    assert lam == pytest.approx(e["lambda_"], rel=tol)
-    CP = B.cp_uniform(CT, lam, i["sigma"], i["cd0"], i["kappa"])
-    assert CP == pytest.approx(e["CP"], rel=tol)
-    assert CT ** 1.5 / math.sqrt(2) / CP == pytest.approx(e["FM"], rel=tol)
+    assert got["lambda_"] == pytest.approx(e["lambda_"], rel=tol)
+    assert got["CP"] == pytest.approx(e["CP"], rel=tol)
+    assert got["FM"] == pytest.approx(e["FM"], rel=tol)
     # inverse (course eq. 8.40 with twist)
     th0 = B.collective_uniform(CT, i["sigma"], i["a"], math.radians(i["theta_tw_deg"]))
     assert th0 == pytest.approx(math.radians(i["theta0_deg"]), rel=1e-12)
@@ -39,9 +37,10 @@ def test_BET01_uniform_inflow_closed_form(cid):
 def test_BET02_ideal_twist_closed_form():
     c = CASES["BET-02-ideal-twist"]
     i, e, tol = c["inputs"], c["expected"], c["tolerance"]["rel"]
-    CT, lam = B.ct_ideal_twist(i["sigma"], i["a"], math.radians(i["theta_tip_deg"]))
+    got = rr.values(c["id"])
+    CT = got["CT"]
     assert CT == pytest.approx(e["CT"], rel=tol)
-    assert lam == pytest.approx(e["lambda_"], rel=tol)
+    assert got["lambda_"] == pytest.approx(e["lambda_"], rel=tol)
     assert B.theta_tip_ideal(CT, i["sigma"], i["a"]) == pytest.approx(
         math.radians(i["theta_tip_deg"]), rel=1e-12)
 
@@ -99,7 +98,7 @@ def _kh_points(nb):
 _KH_MISS = pytest.mark.xfail(strict=True, reason=(
     "4 blades at 4-5 deg: BEMT over-predicts CT by 2.4-3.0e-4 (the case's own Leishman-BEMT "
     "reference misses by the same amount)"))
-_KH = [pytest.param(*p, marks=_KH_MISS) if p[0] == 4 and p[1] in (4.0, 5.0) else p
+_KH = [pytest.param(*p, marks=_KH_MISS) if (p[0], p[1]) in rr.KH_KNOWN_MISS else p
        for nb in (2, 3, 4) for p in _kh_points(nb)]
 
 
@@ -114,8 +113,7 @@ def kh_solutions():
         assert rot.root_cutout == pytest.approx(i["root_cutout_m"])
         assert rot.solidity == pytest.approx(i["sigma"], rel=1e-3)
         assert rot.omega == pytest.approx(i["rpm"] * math.pi / 30)
-        sol = B.bemt(rot, np.radians(i["theta_deg"]), n=400)
-        out[nb] = dict(zip(i["theta_deg"], zip(sol.CT, sol.CP)))
+        out[nb] = rr.knight_hefner(nb)
     return out
 
 
@@ -144,35 +142,25 @@ def test_knight_hefner_matches_case_reference_bemt(kh_solutions):
 def test_castles_gray_hover(cid):
     c = CASES[cid]
     i = c["inputs"]
-    rot = load("castles-gray")
-    rot = replace(rot, omega=i["rpm"] * math.pi / 30,
-                  airfoil=replace(rot.airfoil, lift_slope=i["lift_slope"]))
-    th = np.radians(i["theta75_deg"])
-    sol = B.bemt(rot, np.r_[0.0, th], n=200)
+    got = rr.values(cid)
     checked = 0
     for k, t in enumerate(i["theta75_deg"]):
         if not 6 <= t <= 11:
             continue
-        assert sol.CT[k + 1] == pytest.approx(c["expected"]["CT"][k], rel=c["tolerance"]["rel_CT"])
-        dcq = sol.CP[k + 1] - sol.CP[0]
+        assert got["CT"][k] == pytest.approx(c["expected"]["CT"][k], rel=c["tolerance"]["rel_CT"])
+        dcq = got["dCQ"][k]
         assert dcq == pytest.approx(c["expected"]["dCQ"][k], rel=c["tolerance"]["rel_dCQ"])
         checked += 1
     assert checked >= 2
 
 
-@pytest.fixture(scope="module")
-def ct_rotor():
-    return load("caradonna-tung")
-
-
-def test_caradonna_tung_thrust_overprediction_band(ct_rotor):
+def test_caradonna_tung_thrust_overprediction_band():
     """Case tolerance: 1.0 < CT_bemt / CT_measured < 1.45 (every blade-element method
     over-predicts this rotor); ratios CT12/CT8 and CT8/CT5 within 15 % of the measured."""
     c = CASES["HOVER-CT-integrated"]
     got = {}
-    for p, meas in zip(c["inputs"]["points"], c["expected"]["CT"]):
-        rot = replace(ct_rotor, omega=p["rpm"] * math.pi / 30)
-        ct = B.bemt(rot, [math.radians(p["theta_deg"])], n=200).CT[0]
+    cts = rr.values(c["id"])["CT"]
+    for p, meas, ct in zip(c["inputs"]["points"], c["expected"]["CT"], cts, strict=True):
         assert 1.0 < ct / meas < 1.45
         got[(p["theta_deg"], p["rpm"])] = (ct, meas)
     r12 = got[(12, 1250)][0] / got[(8, 1250)][0]
@@ -181,23 +169,20 @@ def test_caradonna_tung_thrust_overprediction_band(ct_rotor):
     assert r85 == pytest.approx(got[(8, 1250)][1] / got[(5, 1250)][1], rel=0.15)
 
 
-def test_caradonna_tung_spanwise_lift(ct_rotor):
+def test_caradonna_tung_spanwise_lift():
     c = CASES["HOVER-CT-spanwise-cl-8deg"]
-    sol = B.bemt(ct_rotor, [math.radians(8)], n=400)
-    cl = np.interp(c["inputs"]["r_over_R"], sol.r, sol.cl[0])
+    cl = rr.values(c["id"])["cl"]
     assert np.allclose(cl, c["expected"]["cl"], rtol=c["tolerance"]["rel"], atol=0)
 
 
 def _harrington():
     c = CASES["HOVER-HARRINGTON-R1-FM"]
-    rot = load("harrington-1")
-    sol = B.bemt(rot, np.radians(np.linspace(0.0, 16.0, 161)), n=200)
-    cts = np.array(c["inputs"]["CT_over_sigma"]) * rot.solidity
-    fm = np.interp(cts, sol.CT, sol.FM)
+    fm = rr.values(c["id"])["FM_single"]
     out = []
     for a, f, m in zip(c["inputs"]["CT_over_sigma"], fm, c["expected"]["FM_single"]):
         point = (float(a), float(f), float(m))
-        if a > 0.03:  # strict: a point that starts to agree shows as XPASS and fails
+        # strict: a point that starts to agree shows as XPASS and fails
+        if a > rr.HARRINGTON_MISS_ABOVE:
             point = pytest.param(*point, marks=pytest.mark.xfail(strict=True, reason=(
                 f"FM under-predicted by {m - f:.3f} (assumed polar and root cut-out of the "
                 "Harrington rotor; see docs/rotorcraft.md)")))
@@ -218,7 +203,9 @@ def test_harrington_zero_thrust_torque_is_the_measured_one():
     c = CASES["HOVER-HARRINGTON-R1-FM"]
     sol = B.bemt(load("harrington-1"), [0.0], n=400)
     assert abs(sol.CT[0]) < 1e-15
-    assert sol.CQ[0] == pytest.approx(c["expected"]["CQ0_single_rotor"], rel=2e-3)
+    assert sol.CQ[0] == pytest.approx(c["expected"]["CQ0_single_rotor"],
+                                      rel=rr.HARRINGTON_CQ0_REL)
+    assert rr.values(c["id"])["CQ0_single_rotor"] == sol.CQ[0]  # the value the page shows
 
 
 def test_vectorised_sweep_equals_scalar_loop():

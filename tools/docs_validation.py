@@ -2,7 +2,8 @@
 
 Nothing on the page is typed by hand: each table reads the published values where the
 tests read them (the catalogue's ``[published_modes]``, tests/data/*.json and *.csv,
-tests/datcom_reference.py), computes flightdyn's value now, and prints the difference.
+tests/datcom_reference.py, tests/rotor_reference.py), computes flightdyn's value now, and
+prints the difference.
 ``python tools/docs_validation.py`` prints the page (the mkdocs hook tools/docs_hooks.py
 publishes it as ``validation/reference-cases.md``).
 """
@@ -141,27 +142,29 @@ def atmosphere() -> str:
     return "\n".join(lines)
 
 
+def _tests_module(name: str):
+    """A helper module of tests/ (the one source of the values the tests check)."""
+    import importlib
+    sys.path.insert(0, str(ROOT / "tests"))
+    try:
+        return importlib.import_module(name)
+    finally:
+        sys.path.remove(str(ROOT / "tests"))
+
+
 def datcom() -> str:
     """Digital DATCOM's printed sample outputs against flightdyn's DATCOM-method estimate
     (the table of tests/datcom_reference.py, which docs/datcom.md also carries)."""
-    sys.path.insert(0, str(ROOT / "tests"))
-    try:
-        import datcom_reference
-    finally:
-        sys.path.remove(str(ROOT / "tests"))
-    return datcom_reference.agreement_table()
+    return _tests_module("datcom_reference").agreement_table()
 
 
 def rotor_cases() -> str:
-    """The rotor cases of tests/data/rotor_cases.json: each with its source and tolerance
-    (tests/test_rotor_*.py compute and check them)."""
-    cases = json.loads((DATA / "rotor_cases.json").read_text())["cases"]
-    lines = ["| case | kind | source | tolerance |", "| --- | --- | --- | --- |"]
-    for c in cases:
-        tol = ", ".join(f"{k} {v}" for k, v in (c.get("tolerance") or {}).items()) or "-"
-        src = str(c.get("source", "")).replace("|", "/").replace("\n", " ")
-        lines.append(f"| {c['id']} | {c.get('source_type', '')} | {src} | {tol} |")
-    return "\n".join(lines)
+    """The rotor cases of tests/data/rotor_cases.json: per expected value the published
+    value, flightdyn's (computed now by tests/rotor_reference.py, with the calls
+    tests/test_rotor_*.py make), the difference, the test's tolerance and whether it is
+    within; each case's source, and in words what its test checks where that is not a
+    comparison of each value."""
+    return _tests_module("rotor_reference").agreement_table()
 
 
 def page() -> str:
@@ -196,8 +199,9 @@ def page() -> str:
         "",
         "## Rotor cases (tests/test_rotor_*.py)",
         "",
-        "Each case, its kind of source and the tolerance its test applies; the tests compute",
-        "flightdyn's value and check it ([rotorcraft](../rotorcraft.md)).",
+        "Each value of tests/data/rotor_cases.json against flightdyn's (tests/rotor_reference.py,",
+        "the values the tests check), with the tolerance its test applies; \"known miss\" marks",
+        "the tests' strict expected failures ([rotorcraft](../rotorcraft.md)).",
         "",
         rotor_cases(),
         "",
