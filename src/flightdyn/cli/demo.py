@@ -87,11 +87,11 @@ def demo(name: str, chapter4: bool, out_dir: str, as_json: bool) -> None:
 def _demo_case(key: str, model) -> tuple[str, float]:
     """The demo's input and span for one model: a 2-deg elevator step over 700 s, an aileron
     step over 350 s, or, for a generic .m model, its first input over the span of its axis."""
-    cases = {"longitudinal": ("eta", 700.0), "lateral": ("xi", 350.0)}
-    if key in cases and model.has_input(cases[key][0]):
-        return cases[key]
-    axis = model.axis.value
-    return model.inputs[0], cases.get(axis, ("", 700.0))[1]
+    from ..linear.response import default_span
+    first = {"longitudinal": "eta", "lateral": "xi"}
+    if key in first and model.has_input(first[key]):
+        return first[key], default_span(key)
+    return model.inputs[0], default_span(model.axis.value)
 
 
 def _chapter4_demo(out: Path, as_json: bool = False) -> None:

@@ -177,7 +177,8 @@ def response(target, inputs, kind, amplitude, initials, ramp_time, t_end, points
                          deriv_method)
     key, model = _pick_model(tgt, [n for n, _ in input_specs], list(initial))
     if t_end is None:
-        t_end = 350.0 if model.axis.value == "lateral" else 700.0
+        from ..linear.response import default_span
+        t_end = default_span(model.axis.value)
     initial = {n: bare_angle(v, _state_unit(model, n)) for n, v in initial.items()}
     inp, amp = _request(model, kind, input_specs, amplitude)
     _check_size(model, points, method, t_end, steps, numerical_method, plot, csv_path, as_json)

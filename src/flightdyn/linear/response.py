@@ -95,7 +95,16 @@ __all__ = [
     "signal_value", "fast_window", "zoom_response", "small_perturbation_warnings",
     "SMALL_ANGLE_LIMIT", "SMALL_SPEED_FRACTION", "FAST_MODES",
     "MODAL_COND_LIMIT", "MODAL_RECONSTRUCTION_RTOL", "DEFAULT_RTOL", "DEFAULT_ATOL",
+    "default_span",
 ]
+
+
+def default_span(axis: str) -> float:
+    """The default response span [s] of a model by its axis: 350 s for a lateral model and
+    700 s for any other, the spans of the course's chapter-4 assignment (cases 4.1-4.5 in
+    :data:`flightdyn.assignment.CHAPTER4_CASES`: the phugoid and the spiral need minutes). One source
+    for ``flightdyn response``, ``flightdyn demo`` and the report."""
+    return 350.0 if axis == "lateral" else 700.0
 
 
 class ResponseMethod(enum.Enum):

@@ -5,7 +5,7 @@ Each input of each model gets a step of a fixed size (1 deg for a control surfac
 for thrust, 1 in the SI unit otherwise), solved both ways by
 :func:`flightdyn.linear.response.response` (the modal series, course summary eqs.
 3.22-3.36; and ``solve_ivp`` RK45), over the span of the chapter-4 assignment (700 s
-longitudinal, 350 s lateral; ``SPAN``), and again over the window of the fast modes
+longitudinal, 350 s lateral; :func:`flightdyn.linear.response.default_span`), and again over the window of the fast modes
 (:func:`flightdyn.linear.response.zoom_response`) where one stands out. The figure is
 :func:`flightdyn.linear.plotting.plot_response` (input, states, and the difference panel);
 the table gives per state the largest value and the largest absolute and relative
@@ -22,11 +22,8 @@ from ..errors import FlightdynError
 from .page import bullet_list, figure, paragraph
 from .results import Section
 
-__all__ = ["responses_section", "SPAN", "step_size", "N_POINTS"]
+__all__ = ["responses_section", "step_size", "N_POINTS"]
 
-#: Span [s] of the responses by model axis: that of the course's chapter-4 assignment
-#: (the phugoid and the spiral need minutes); a model of another axis takes the longer.
-SPAN = {"longitudinal": 700.0, "lateral": 350.0}
 #: Time points of each response (the figure draws at most
 #: :data:`flightdyn.linear.plotting.MAX_PLOT_POINTS` of them).
 N_POINTS = 1001
@@ -51,9 +48,9 @@ def _difference_table(res, caption: str) -> str:
 
 def _one_input(key: str, model, name: str, index: int, figures: bool) -> str:
     from ..linear.plotting import plot_response
-    from ..linear.response import response, zoom_response
+    from ..linear.response import default_span, response, zoom_response
     amp, shown = step_size(model.input_units[index])
-    span = SPAN.get(model.axis.value, max(SPAN.values()))
+    span = default_span(model.axis.value)
     res = response(model, name, "step", amplitude=amp, t_end=span, n_points=N_POINTS,
                    method="both")
     salt = f"step-{key}-{name}"
